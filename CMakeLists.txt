@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.25)
+project(texfilter VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(TEXFILTER_VIEWER "Build the GLFW viewer (texfilter view)" ON)
+option(TEXFILTER_TESTS "Build the tests" ON)
+
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Bookworm's OpenImageIOConfig.cmake names a missing opencv4 include dir: use pkg-config instead.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG QUIET) # header-only; falls back to the plain include path
+
+# ---------------------------------------------------------------------------------------------
+# Shaders: GLSL -> SPIR-V at build time, with depfiles so that editing an included snippet
+# rebuilds exactly the shaders that include it.
+find_program(GLSLC glslc REQUIRED)
+set(TEXFILTER_SHADER_SOURCES
+  shaders/scene.vert
+  shaders/hardware.frag
+  shaders/classic.frag
+  shaders/aniso.frag
+  shaders/supersample.frag
+)
+set(TEXFILTER_SPIRV_DIR ${CMAKE_BINARY_DIR}/shaders)
+set(TEXFILTER_SPIRV)
+foreach(src ${TEXFILTER_SHADER_SOURCES})
+  get_filename_component(name ${src} NAME)
+  set(spv ${TEXFILTER_SPIRV_DIR}/${name}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${TEXFILTER_SPIRV_DIR}
+    COMMAND ${GLSLC} --target-env=vulkan1.2 -O -Werror
+            -I ${CMAKE_SOURCE_DIR}/shaders -I ${CMAKE_SOURCE_DIR}/shaders/include
+            -MD -MF ${spv}.d -o ${spv} ${CMAKE_SOURCE_DIR}/${src}
+    DEPENDS ${CMAKE_SOURCE_DIR}/${src}
+    DEPFILE ${spv}.d
+    COMMENT "glslc ${src}"
+    VERBATIM)
+  list(APPEND TEXFILTER_SPIRV ${spv})
+endforeach()
+add_custom_target(texfilter_shaders ALL DEPENDS ${TEXFILTER_SPIRV})
+
+# ---------------------------------------------------------------------------------------------
+# Core: everything that needs no Vulkan device (scenes, textures, CPU references, metrics).
+add_library(texfilter_core STATIC
+  host/scene.cpp
+  host/textures.cpp
+  host/image_io.cpp
+  host/reference.cpp
+  host/reference_ewa.cpp
+  host/metrics.cpp
+)
+target_include_directories(texfilter_core PUBLIC host shaders)
+target_link_libraries(texfilter_core PUBLIC glm::glm PkgConfig::OIIO PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+target_compile_options(texfilter_core PUBLIC -Wall -Wextra)
+target_compile_definitions(texfilter_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+
+# GPU side: the thin Vulkan host.
+add_library(texfilter_gpu STATIC
+  host/device.cpp
+  host/resources.cpp
+  host/render.cpp
+  host/filters.cpp
+  host/compare.cpp
+  host/sheet.cpp
+)
+target_link_libraries(texfilter_gpu PUBLIC texfilter_core Vulkan::Vulkan)
+target_compile_definitions(texfilter_gpu PUBLIC TEXFILTER_SPIRV_DIR="${TEXFILTER_SPIRV_DIR}")
+add_dependencies(texfilter_gpu texfilter_shaders)
+
+add_executable(texfilter host/main.cpp)
+target_link_libraries(texfilter PRIVATE texfilter_gpu)
+
+# ---------------------------------------------------------------------------------------------
+include(cmake/viewer.cmake OPTIONAL)
+
+install(TARGETS texfilter RUNTIME DESTINATION bin)
+install(FILES ${TEXFILTER_SPIRV} DESTINATION share/texfilter/shaders)
+install(DIRECTORY shaders/include/texfilter DESTINATION include)
+include(cmake/package.cmake OPTIONAL)
+
+if(TEXFILTER_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

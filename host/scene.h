@@ -1,0 +1,84 @@
+// scene.h — scene files (TOML): what is drawn and seen. The filter comes from the command line.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+enum class TextureKind { Checker, Zoneplate, Miplevels, File };
+enum class WrapMode { Repeat = 0, Clamp = 1, Mirror = 2 }; // values match shared.h kWrap*
+enum class MeshKind { Plane, Quad, Cylinder };
+enum class Projection { Perspective, Orthographic };
+
+struct CameraDesc {
+  glm::vec3 eye = {0.0f, 1.0f, 4.0f};
+  glm::vec3 target = {0.0f, 0.0f, 0.0f};
+  glm::vec3 up = {0.0f, 1.0f, 0.0f};
+  Projection projection = Projection::Perspective;
+  float fovYDeg = 60.0f;      // perspective: vertical field of view
+  float orthoHeight = 2.0f;   // orthographic: world units spanned by the image height
+  float nearPlane = 0.05f;
+  float farPlane = 1000.0f;
+};
+
+struct TextureDesc {
+  TextureKind kind = TextureKind::Checker;
+  int size = 512;        // procedural kinds: width = height = size
+  int squares = 16;      // checker: squares per side
+  std::string path;      // file: absolute, resolved against the scene file's folder
+  bool srgb = true;      // 8-bit data is sRGB-encoded (file: 8-bit sources only; float files are linear)
+  WrapMode wrap = WrapMode::Repeat;
+};
+
+struct MeshDesc {
+  MeshKind kind = MeshKind::Plane;
+  glm::vec2 repeat = {1.0f, 1.0f};    // uv scale: "repeat = 4.0" or "repeat = [4.0, 2.0]"
+  // plane: y = 0, x and z in [-size/2, size/2]; uv = (x/size + 1/2, z/size + 1/2) * repeat
+  float size = 100.0f;
+  // quad: centre, extent along axis_u and axis_v; uv (0,0) at centre - u/2 + v/2 (top-left when
+  // axis_v points up on screen), u grows along axis_u, v grows along -axis_v (rows go down)
+  glm::vec3 center = {0.0f, 0.0f, 0.0f};
+  glm::vec2 extent = {1.0f, 1.0f};
+  glm::vec3 axisU = {1.0f, 0.0f, 0.0f};
+  glm::vec3 axisV = {0.0f, 1.0f, 0.0f};
+  // cylinder: axis along -z from z = start to z = start - length, seen from inside;
+  // u = angle / 2pi * repeat.x, v = depth / length * repeat.y
+  float radius = 1.0f;
+  float length = 20.0f;
+  float start = 0.0f;
+  int segments = 64;
+};
+
+struct Scene {
+  std::string path;            // the file it was read from
+  std::string name;
+  std::string description;
+  int width = 1280;
+  int height = 720;
+  CameraDesc camera;
+  TextureDesc texture;
+  std::vector<MeshDesc> meshes;
+  bool affineUv = false;       // [render] affine_uv: interpolate uv in screen space (the classic error)
+};
+
+struct Vertex {
+  glm::vec3 position;
+  float pad0;
+  glm::vec2 uv;
+  glm::vec2 pad1; // std430 array stride 32 bytes, matches the GLSL struct in scene.vert
+};
+
+/// Reads and validates a scene file. On error returns false and sets error to "file:line: message"
+/// (line of the offending key or table; file alone when the file cannot be read at all).
+bool loadScene(Scene& scene, const std::string& path, std::string& error);
+
+/// Parses scene text; sourceName is used in error messages and to resolve relative texture paths.
+bool parseScene(Scene& scene, const std::string& text, const std::string& sourceName, std::string& error);
+
+/// Appends the triangles of one mesh (counter-clockwise seen from where it is meant to be seen;
+/// the harness draws without culling) to a flat triangle list: 3 vertices per triangle.
+void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh);
+
+/// World -> clip matrix for the camera at the given aspect ratio (Vulkan clip space: y down, z in [0,1]).
+glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect);

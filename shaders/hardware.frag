@@ -1,0 +1,12 @@
+#version 460
+// hardware.frag — the hw-* filters: one texture() call through the sampler the host configured
+// (filter modes, mipmap mode, anisotropy, lod bias and max LOD come from VkSamplerCreateInfo).
+#extension GL_GOOGLE_include_directive : require
+#include "harness.glsl"
+
+void main() {
+  vec2 uv = harnessUv();
+  outColor = texture(sceneTexture, uv);
+  // Report the LOD the implementation computed (before bias/clamp) and a nominal cost.
+  outStats = vec2(0.0, textureQueryLod(sceneTexture, uv).y);
+}

@@ -1,0 +1,41 @@
+// harness.glsl — what every harness fragment shader shares: bindings, inputs, outputs, the filter
+// id specialization constant and the uv / derivative helpers. Not a snippet.
+#ifndef HARNESS_GLSL
+#define HARNESS_GLSL
+
+#extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_quad : require
+#include "shared.h"
+#include "harness_vertices.glsl"
+
+layout(constant_id = 0) const int kFilterId = 0;
+
+layout(set = 0, binding = kBindingTexture) uniform sampler2D sceneTexture;
+layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;
+
+layout(location = 0) in vec2 vUv;
+layout(location = 1) noperspective in vec2 vUvAffine;
+
+layout(location = 0) out vec4 outColor;
+layout(location = 1) out vec2 outStats; // x: texels read, y: LOD D (kNoLod where none)
+
+const float kNoLod = -1000.0;
+
+// The uv this pixel uses: perspective-correct, or affine when the scene asks for the classic error.
+vec2 harnessUv() {
+  return pc.affineUv != 0 ? vUvAffine : vUv;
+}
+
+// Screen-space uv derivatives in the mode the command line chose (--derivs).
+// Fine: per row / column. Coarse: the 2x2 quad's top-left pixel's derivatives (top-right minus
+// top-left, bottom-left minus top-left), broadcast to the quad: what lavapipe's sampler uses.
+void harnessDerivatives(vec2 uv, out vec2 duvDx, out vec2 duvDy) {
+  duvDx = dFdxFine(uv);
+  duvDy = dFdyFine(uv);
+  if (pc.derivMode == kDerivsCoarse) {
+    duvDx = subgroupQuadBroadcast(duvDx, 0);
+    duvDy = subgroupQuadBroadcast(duvDy, 0);
+  }
+}
+
+#endif

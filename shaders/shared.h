@@ -1,0 +1,76 @@
+// shared.h — bindings, push constants and filter ids, included by the C++ host and the GLSL
+// harness shaders so both sides agree on one layout. Not a snippet: users never need it.
+#ifndef TEXFILTER_SHARED_H
+#define TEXFILTER_SHARED_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+namespace tf {
+using mat4 = glm::mat4;
+using vec4 = glm::vec4;
+using vec2 = glm::vec2;
+using ivec2 = glm::ivec2;
+#define TF_CONST static constexpr int
+#else
+#define TF_CONST const int
+#endif
+
+// Descriptor set 0.
+TF_CONST kBindingTexture = 0;  // sampler2D: the scene texture with its mip chain (hardware sampler per filter)
+TF_CONST kBindingRipmap = 1;   // sampler2D: the ripmap atlas (read with texelFetch)
+TF_CONST kBindingVertices = 2; // storage buffer: the flattened triangle list (vertex pulling)
+
+// Colour attachments.
+TF_CONST kAttachmentColor = 0; // RGBA32F linear colour
+TF_CONST kAttachmentStats = 1; // RG32F: x = texels read by the filter, y = LOD D (or -1000 where none)
+
+// Wrap modes (scene [texture].wrap), as the snippets' TF_WRAP_* values.
+TF_CONST kWrapRepeat = 0;
+TF_CONST kWrapClamp = 1;
+TF_CONST kWrapMirror = 2;
+
+// Derivative modes (--derivs).
+TF_CONST kDerivsFine = 0;   // dFdxFine/dFdyFine: per row/column
+TF_CONST kDerivsCoarse = 1; // the 2x2 quad's top-left derivatives, as lavapipe's sampler computes them
+
+// Filter ids: the specialization constant (constant_id = 0) of the family shader.
+TF_CONST kFilterHardware = 0;   // hw-*: texture() through the sampler the host configured
+TF_CONST kFilterNearest = 1;
+TF_CONST kFilterBilinear = 2;
+TF_CONST kFilterMipNearest = 3;
+TF_CONST kFilterTrilinear = 4;
+TF_CONST kFilterTrilinearLod = 5;
+TF_CONST kFilterDebugLod = 6;
+TF_CONST kFilterDebugAniso = 7;
+TF_CONST kFilterRipmap = 8;
+TF_CONST kFilterEwa = 9;
+TF_CONST kFilterEwaApprox = 10;
+TF_CONST kFilterDebugCost = 11;
+TF_CONST kFilterSupersample = 12;
+
+// Push constants: one block shared by every pipeline (<= 128 bytes, the guaranteed minimum).
+#ifdef __cplusplus
+struct PushConstants {
+#else
+layout(push_constant) uniform PushConstants {
+#endif
+  mat4 viewProj;      // world -> clip
+  vec2 viewport;      // render target size in pixels
+  float lodBias;      // added to D (--lod-bias)
+  float maxAniso;     // anisotropy clamp for ewa / ewa-approx (--max-aniso)
+  ivec2 ripmapBase;   // level (0,0) size of the ripmap atlas
+  int derivMode;      // kDerivs*
+  int wrapMode;       // kWrap*
+  int spp;            // supersample: spp x spp samples per pixel
+  int affineUv;       // 1: interpolate uv affinely in screen space (noperspective) to show the error
+  int costFilter;     // debug-cost: which filter's cost is shown (a kFilter* id)
+  int lavapipeMode;   // ewa: 1 = match lavapipe's anisotropic sampler (one level, nearest, no clamp)
+#ifdef __cplusplus
+};
+static_assert(sizeof(PushConstants) <= 128, "push constants must fit the guaranteed 128 bytes");
+} // namespace tf
+#else
+} pc;
+#endif
+
+#endif

@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: no Vulkan device needed (label "unit").
+add_executable(texfilter_unit_tests
+  unit/test_scene.cpp
+  unit/test_textures.cpp
+  unit/test_reference.cpp
+  unit/test_reference_ewa.cpp
+  unit/test_metrics.cpp
+)
+target_link_libraries(texfilter_unit_tests PRIVATE texfilter_core GTest::gtest_main)
+target_compile_definitions(texfilter_unit_tests PRIVATE
+  TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(texfilter_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/snippets/snippets.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake OPTIONAL)
