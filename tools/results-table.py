@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Print the results table of a `texfilter compare` report.json as Markdown.
+
+usage: tools/results-table.py REPORT.json [--replace README.md]
+
+Columns: filter | RMSE vs truth | PSNR vs truth | twin | PSNR vs twin | GPU ms |
+ratio to hw-trilinear | texels/pixel. A missing field prints "–"; the ratio column is "–"
+when the report has no hw-trilinear timing. With --replace FILE, the lines between
+`<!-- results:begin -->` and `<!-- results:end -->` in FILE are replaced by the table
+(written to a temporary file, then renamed); otherwise the table goes to stdout.
+Standard library only.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import tempfile
+
+BEGIN = "<!-- results:begin -->"
+END = "<!-- results:end -->"
+DASH = "–"
+
+
+def get(obj, *keys):
+    """obj[k0][k1]... or None if any level is missing or not a dict."""
+    for k in keys:
+        if not isinstance(obj, dict) or k not in obj:
+            return None
+        obj = obj[k]
+    return obj
+
+
+def number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def fmt(v, spec):
+    return format(v, spec) if number(v) else DASH
+
+
+def fmt_psnr(metrics):
+    """PSNR in dB; identical images (rmse 0) have an infinite PSNR, which JSON stores as null."""
+    psnr = get(metrics, "psnr")
+    if number(psnr):
+        return f"{psnr:.2f}"
+    if psnr is None and get(metrics, "rmse") == 0:
+        return "∞"
+    return DASH
+
+
+def table(report):
+    filters = report.get("filters") or []
+    base = next((f for f in filters if get(f, "name") == "hw-trilinear"), None)
+    base_ms = get(base, "gpu_ms")
+    rows = [
+        "| filter | RMSE vs truth | PSNR vs truth | twin | PSNR vs twin | GPU ms | ratio to hw-trilinear | texels/pixel |",
+        "| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: |",
+    ]
+    for f in filters:
+        ms = get(f, "gpu_ms")
+        ratio = f"{ms / base_ms:.2f}×" if number(ms) and number(base_ms) and base_ms > 0 else DASH
+        twin = get(f, "vs_twin", "twin")
+        cells = [
+            str(get(f, "name") or DASH),
+            fmt(get(f, "vs_reference", "rmse"), ".4f"),
+            fmt_psnr(get(f, "vs_reference")),
+            str(twin) if twin else DASH,
+            fmt_psnr(get(f, "vs_twin")),
+            fmt(ms, ".2f"),
+            ratio,
+            fmt(get(f, "texels_per_pixel"), ".1f"),
+        ]
+        rows.append("| " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
+def replace_block(path, block):
+    with open(path, encoding="utf-8") as fh:
+        text = fh.read()
+    begin = text.find(BEGIN)
+    end = text.find(END, begin + len(BEGIN)) if begin >= 0 else -1
+    if begin < 0 or end < 0:
+        raise ValueError(f"{path}: markers {BEGIN} ... {END} not found")
+    head = text[: begin + len(BEGIN)]
+    new = head + "\n" + block + text[end:]
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(new)
+        os.chmod(tmp, os.stat(path).st_mode & 0o777)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("report", help="report.json written by texfilter compare")
+    parser.add_argument("--replace", metavar="FILE", help="replace the results block of FILE (e.g. README.md)")
+    args = parser.parse_args(argv)
+    try:
+        with open(args.report, encoding="utf-8") as fh:
+            report = json.load(fh)
+        if not isinstance(report, dict):
+            raise ValueError(f"{args.report}: not a JSON object")
+        block = table(report)
+        if args.replace:
+            replace_block(args.replace, block)
+        else:
+            sys.stdout.write(block)
+    except (OSError, ValueError) as e:  # json.JSONDecodeError is a ValueError
+        print(f"results-table: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
