@@ -56,6 +56,7 @@ add_library(texfilter_core STATIC
   host/reference.cpp
   host/reference_ewa.cpp
   host/metrics.cpp
+  host/sheet.cpp
 )
 target_include_directories(texfilter_core PUBLIC host shaders)
 target_link_libraries(texfilter_core PUBLIC glm::glm PkgConfig::OIIO PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
@@ -68,8 +69,9 @@ add_library(texfilter_gpu STATIC
   host/resources.cpp
   host/render.cpp
   host/filters.cpp
+  host/cli.cpp
+  host/bench.cpp
   host/compare.cpp
-  host/sheet.cpp
 )
 target_link_libraries(texfilter_gpu PUBLIC texfilter_core Vulkan::Vulkan)
 target_compile_definitions(texfilter_gpu PUBLIC TEXFILTER_SPIRV_DIR="${TEXFILTER_SPIRV_DIR}")
@@ -77,9 +79,15 @@ add_dependencies(texfilter_gpu texfilter_shaders)
 
 add_executable(texfilter host/main.cpp)
 target_link_libraries(texfilter PRIVATE texfilter_gpu)
+find_package(glfw3 3.3 QUIET)
+if(TEXFILTER_VIEWER AND glfw3_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/host/viewer.cpp)
+  target_sources(texfilter PRIVATE host/viewer.cpp)
+  target_link_libraries(texfilter PRIVATE glfw)
+else()
+  target_sources(texfilter PRIVATE host/viewer_none.cpp)
+endif()
 
 # ---------------------------------------------------------------------------------------------
-include(cmake/viewer.cmake OPTIONAL)
 
 install(TARGETS texfilter RUNTIME DESTINATION bin)
 install(FILES ${TEXFILTER_SPIRV} DESTINATION share/texfilter/shaders)

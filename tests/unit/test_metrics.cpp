@@ -4,11 +4,6 @@
 #include "metrics.h"
 #include "sheet.h"
 
-// sheet.cpp belongs to texfilter_gpu (not linked here) but needs no Vulkan: compile it into this
-// test until it moves to texfilter_core. (A static-library copy would not be pulled in: this
-// translation unit already defines its symbols.)
-#include "../../host/sheet.cpp"
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>

@@ -1,0 +1,42 @@
+// filters.h — the filter table: stable names (DESIGN.md "Filter names"), which shader family and
+// specialization id renders each, the sampler it needs and its hardware twin.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
+
+enum class FilterFamily { Hardware, Classic, Aniso, Supersample };
+
+struct SamplerConfig {
+  VkFilter filter = VK_FILTER_LINEAR;                          // mag and min
+  VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  bool levelZeroOnly = false;                                  // maxLod = 0: level 0 only
+  float anisotropy = 0.0f;                                     // 0: anisotropy off
+};
+
+struct FilterInfo {
+  const char* name;
+  const char* description;
+  FilterFamily family;
+  int shaderId;          // kFilter* of shared.h (the family shader's specialization constant)
+  const char* twin;      // the hardware mode it should match or beat; "" for none
+  SamplerConfig sampler; // the sampler bound as sceneTexture
+  bool manual;           // filtering done in the shader (honours --derivs)
+  bool debug;            // a heat map, not an image of the scene
+  int costOf;            // debug-cost: the kFilter* whose cost it shows (-1 otherwise)
+};
+
+/// Every filter, in the order `texfilter filters` lists them and `compare --filters all` renders them.
+const std::vector<FilterInfo>& allFilters();
+
+/// The filter with this name, or nullptr.
+const FilterInfo* findFilter(const std::string& name);
+
+/// Parses "a,b,c" or "all" into filters; on an unknown name returns false with a message listing
+/// the known names. "all" excludes the debug views and the reference itself.
+bool parseFilterList(std::vector<const FilterInfo*>& filters, const std::string& list, std::string& error);
+
+/// Vulkan address mode of a scene wrap mode (kWrap* value).
+VkSamplerAddressMode addressMode(int wrapMode);

@@ -1,0 +1,69 @@
+// render.h — offscreen rendering of a scene with one filter: upload, pipelines, draw, timing,
+// readback of linear float pixels.
+#pragma once
+
+#include "filters.h"
+#include "resources.h"
+#include "scene.h"
+
+#include <map>
+#include <string>
+
+struct RenderSettings {
+  float lodBias = 0.0f;     // --lod-bias: sampler mipLodBias for hw-*, added to D for manual filters
+  float maxAniso = 16.0f;   // --max-aniso: eccentricity clamp of ewa / ewa-approx
+  int derivMode = 0;        // kDerivsFine or kDerivsCoarse (--derivs)
+  int spp = 16;             // supersample: spp x spp samples per pixel (--spp)
+  bool affineUv = false;    // interpolate uv affinely (the classic error), scene or --affine
+  bool lavapipeMode = false;// ewa: emulate lavapipe's anisotropic filter (--ewa-lavapipe)
+  int costOf = -1;          // debug-cost: kFilter* whose cost is shown; -1: the filter's default
+  int frames = 1;           // frames drawn; with timing, the median of their draw times is reported
+  bool time = false;        // measure draw time with timestamp queries
+};
+
+struct RenderOutput {
+  ImageF color;             // linear RGBA read back from the RGBA32F target
+  ImageF stats;             // x: texels read per pixel, y: LOD D (kNoLod where none)
+  double gpuMs = -1.0;      // median draw time, -1 when not measured
+};
+
+struct Renderer {
+  Device* device = nullptr;
+  int width = 0, height = 0;
+  // Scene resources.
+  Image texture, ripmap;
+  Buffer vertices;
+  uint32_t vertexCount = 0;
+  glm::mat4 viewProj = glm::mat4(1.0f);
+  int wrapMode = 0;
+  int ripmapBaseX = 0, ripmapBaseY = 0;
+  size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report
+  // Targets and readback.
+  Image color, stats, depth;
+  Buffer readback;
+  // Pipeline state.
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+  VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
+  VkDescriptorSet descriptorSet = VK_NULL_HANDLE;
+  VkQueryPool queryPool = VK_NULL_HANDLE;
+  VkSampler ripmapSampler = VK_NULL_HANDLE;
+  std::map<std::string, VkShaderModule> shaders;
+  std::map<std::string, VkPipeline> pipelines;
+  std::map<std::string, VkSampler> samplers;
+};
+
+/// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
+/// Returns false with an error for bad input (e.g. an unreadable texture) — exit code 2.
+bool createRenderer(Renderer& renderer, Device& device, const Scene& scene, int width, int height, std::string& error);
+
+void destroyRenderer(Renderer& renderer);
+
+/// Renders one filter and reads back colour and stats. Returns false with an error for settings
+/// the device cannot honour (e.g. coarse derivatives without quad subgroup operations).
+bool renderFilter(Renderer& renderer, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
+                  std::string& error);
+
+/// Folder the SPIR-V is loaded from: $TEXFILTER_SHADER_DIR, then <exe>/../share/texfilter/shaders
+/// (an install), then the build tree.
+std::string shaderDirectory();
