@@ -67,6 +67,9 @@ bool buildSceneTexture(TextureData& texture, const TextureDesc& desc, std::strin
 /// Builds the ripmap atlas of a level-0 image.
 Ripmap buildRipmap(const ImageF& base);
 
+/// Copies level (i, j) out of a ripmap atlas (for tests and CPU references).
+ImageF ripmapLevel(const Ripmap& rip, int i, int j);
+
 /// Bytes a mip chain and a ripmap take in the given format (for the memory report).
 size_t texelBytes(TexelFormat format);
 size_t mipChainTexels(const std::vector<ImageF>& levels);
