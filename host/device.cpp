@@ -174,6 +174,9 @@ static bool createLogicalDevice(Device& device, const DeviceOptions& options, st
 
   VkPhysicalDeviceVulkan13Features features13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   features13.dynamicRendering = VK_TRUE;
+  // Relaxed interface matching: the harness's one vertex shader feeds fragment shaders that use
+  // only some of its outputs (avoids a validation performance warning).
+  features13.maintenance4 = supported13.maintenance4;
   VkPhysicalDeviceFeatures2 features2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   features2.pNext = &features13;
   features2.features.samplerAnisotropy = supported.samplerAnisotropy;

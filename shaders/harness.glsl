@@ -15,6 +15,7 @@ layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;
 
 layout(location = 0) in vec2 vUv;
 layout(location = 1) noperspective in vec2 vUvAffine;
+layout(location = 2) flat in uint vTriangle;
 
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec2 outStats; // x: texels read, y: LOD D (kNoLod where none)

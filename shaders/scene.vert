@@ -8,10 +8,12 @@
 
 layout(location = 0) out vec2 vUv;
 layout(location = 1) noperspective out vec2 vUvAffine;
+layout(location = 2) flat out uint vTriangle; // index into the triangle list (3 vertices each)
 
 void main() {
   SceneVertex v = sceneVertices[gl_VertexIndex];
   vUv = v.uv;
   vUvAffine = v.uv;
+  vTriangle = uint(gl_VertexIndex) / 3u;
   gl_Position = pc.viewProj * vec4(v.position, 1.0);
 }
