@@ -38,6 +38,7 @@ struct Ripmap {
   std::vector<int> sizeX, sizeY;         // per i / per j
 };
 
+/// sRGB transfer functions (IEC 61966-2-1), on one channel: encoded <-> linear.
 float srgbToLinear(float c);
 float linearToSrgb(float c);
 

@@ -263,6 +263,7 @@ TEST(SceneErrors, MissingRequired) {
   text = kMinimal;
   text.replace(text.find("kind = \"checker\""), 16, "kind = \"file\"");
   expectError(text, 5, "missing required key path");
+  expectError(std::string(kMinimal) + "[[mesh]]\nsize = 3\n", 9, "[[mesh]] #2: missing required key kind");
 }
 
 TEST(SceneErrors, BadEnumString) {
