@@ -85,13 +85,28 @@ static std::string subtitle(const FilterResult& r) {
   return text;
 }
 
+/// The heat maps' colour scale as a tile: error 0 on the left to kHeatMapScaleMax on the right.
+static ImageF heatMapLegend(int width, int height) {
+  ImageF ramp, zero;
+  ramp.width = zero.width = width;
+  ramp.height = zero.height = height;
+  zero.pixels.assign(size_t(width) * height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  ramp.pixels = zero.pixels;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) ramp.at(x, y) = glm::vec4(glm::vec3(kHeatMapScaleMax * float(x) / float(width - 1)), 1.0f);
+  return errorHeatMap(ramp, zero);
+}
+
 static bool writeOutputs(const std::string& staging, const RenderOutput& reference, const std::vector<FilterResult>& results,
                          std::string& error) {
   std::vector<ImageF> heatMaps(results.size());
   std::vector<SheetTile> tiles;
-  ImageF referenceHeat = errorHeatMap(reference.color, reference.color);
-  tiles.push_back({&reference.color, "supersample (truth)", ""});
-  tiles.push_back({&referenceHeat, "error scale", "0 .. 0.25 abs (inferno)"});
+  ImageF legend = heatMapLegend(reference.color.width, reference.color.height);
+  char scale[96];
+  std::snprintf(scale, sizeof scale, "|error| 0 (left) .. %.2f (right), linear", kHeatMapScaleMax);
+  tiles.push_back({&reference.color, "supersample (truth)", std::to_string(reference.color.width) + "x" +
+                                                              std::to_string(reference.color.height)});
+  tiles.push_back({&legend, "error heat map scale", scale});
   for (size_t i = 0; i < results.size(); ++i) {
     const FilterResult& r = results[i];
     std::string base = staging + "/" + r.filter->name;
