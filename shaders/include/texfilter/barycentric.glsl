@@ -1,0 +1,98 @@
+// texfilter/barycentric.glsl — barycentric coordinates of a point in a triangle and
+// perspective-correct interpolation of vertex attributes (what the rasterizer does for a plain
+// `in` varying, done by hand: for vertex pulling, visibility buffers, ray hits, custom raster).
+//
+// use: vec3  tf_barycentric(vec2 p, vec2 a, vec2 b, vec2 c)        // (alpha, beta, gamma)
+// use: float tf_signed_area(vec2 a, vec2 b, vec2 c)
+// use: vec3  tf_perspective_weights(vec3 screen_bary, vec3 inv_w)
+// use: T     tf_interpolate(vec3 weights, T va, T vb, T vc)         // T: float, vec2, vec3, vec4
+// use: T     tf_interpolate_perspective(vec3 screen_bary, vec3 inv_w, T va, T vb, T vc)
+//
+// Formulas (the classic lecture's barycentric interpolation; Vulkan spec "Basic Polygon
+// Rasterization" for the perspective-correct form):
+//   signed area A(a, b, c) = ((b - a) x (c - a)) / 2 (2D cross product; > 0 counter-clockwise
+//   in a y-up frame).
+//   alpha = A(p, b, c) / A(a, b, c), beta = A(a, p, c) / A(a, b, c), gamma = 1 - alpha - beta;
+//   p = alpha a + beta b + gamma c, and alpha + beta + gamma = 1 exactly.
+//   Perspective-correct: an attribute is affine in screen space only after division by w, so with
+//   screen-space barycentrics (alpha, beta, gamma) and the vertices' clip w:
+//   weight_i = bary_i / w_i / sum_j(bary_j / w_j); f = sum_i weight_i f_i.
+//   Interpolating f with the screen-space barycentrics directly is the affine (noperspective)
+//   error: textures swim and bend on a quad seen at a steep angle.
+//
+// Degenerate input: a triangle whose area is 0 (collinear or coincident vertices) or not finite
+// relative to its edge lengths (|2A| <= TF_BARY_EPSILON * longest edge^2) gives (1/3, 1/3, 1/3),
+// the centroid weights: finite, summing to 1, so interpolated attributes stay in their range.
+// tf_perspective_weights returns screen_bary unchanged when sum(bary_i / w_i) is 0 or not finite.
+//
+// Options (#define before the #include):
+//   TF_BARY_EPSILON   relative area threshold of a degenerate triangle (default 1e-7)
+#ifndef TF_BARYCENTRIC_GLSL
+#define TF_BARYCENTRIC_GLSL
+
+#ifndef TF_BARY_EPSILON
+#define TF_BARY_EPSILON 1e-7
+#endif
+
+/// Signed area of triangle (a, b, c): positive when counter-clockwise (y up).
+float tf_signed_area(vec2 a, vec2 b, vec2 c) {
+  vec2 e1 = b - a;
+  vec2 e2 = c - a;
+  return 0.5 * (e1.x * e2.y - e2.x * e1.y);
+}
+
+/// Barycentric coordinates (alpha, beta, gamma) of p in triangle (a, b, c), closed form from
+/// signed areas; p outside the triangle gives negative components. Degenerate triangle:
+/// (1/3, 1/3, 1/3).
+vec3 tf_barycentric(vec2 p, vec2 a, vec2 b, vec2 c) {
+  float area = tf_signed_area(a, b, c);
+  vec2 e1 = b - a;
+  vec2 e2 = c - a;
+  vec2 e3 = c - b;
+  float scale = max(max(dot(e1, e1), dot(e2, e2)), dot(e3, e3));
+  // Degenerate (or NaN) triangle: the comparison is false for NaN too.
+  if (!(abs(2.0 * area) > TF_BARY_EPSILON * scale)) return vec3(1.0 / 3.0);
+  float alpha = tf_signed_area(p, b, c) / area;
+  float beta = tf_signed_area(a, p, c) / area;
+  return vec3(alpha, beta, 1.0 - alpha - beta);
+}
+
+/// Perspective-correct weights from screen-space barycentrics and the vertices' 1/w (clip w):
+/// bary_i * inv_w_i / sum_j(bary_j * inv_w_j).
+vec3 tf_perspective_weights(vec3 screen_bary, vec3 inv_w) {
+  vec3 v = screen_bary * inv_w;
+  float s = v.x + v.y + v.z;
+  if (!(abs(s) > 0.0) || isinf(s)) return screen_bary;
+  return v / s;
+}
+
+/// weights.x * va + weights.y * vb + weights.z * vc.
+float tf_interpolate(vec3 weights, float va, float vb, float vc) {
+  return weights.x * va + weights.y * vb + weights.z * vc;
+}
+vec2 tf_interpolate(vec3 weights, vec2 va, vec2 vb, vec2 vc) {
+  return weights.x * va + weights.y * vb + weights.z * vc;
+}
+vec3 tf_interpolate(vec3 weights, vec3 va, vec3 vb, vec3 vc) {
+  return weights.x * va + weights.y * vb + weights.z * vc;
+}
+vec4 tf_interpolate(vec3 weights, vec4 va, vec4 vb, vec4 vc) {
+  return weights.x * va + weights.y * vb + weights.z * vc;
+}
+
+/// Perspective-correct interpolation of a vertex attribute from screen-space barycentrics and the
+/// vertices' 1/w.
+float tf_interpolate_perspective(vec3 screen_bary, vec3 inv_w, float va, float vb, float vc) {
+  return tf_interpolate(tf_perspective_weights(screen_bary, inv_w), va, vb, vc);
+}
+vec2 tf_interpolate_perspective(vec3 screen_bary, vec3 inv_w, vec2 va, vec2 vb, vec2 vc) {
+  return tf_interpolate(tf_perspective_weights(screen_bary, inv_w), va, vb, vc);
+}
+vec3 tf_interpolate_perspective(vec3 screen_bary, vec3 inv_w, vec3 va, vec3 vb, vec3 vc) {
+  return tf_interpolate(tf_perspective_weights(screen_bary, inv_w), va, vb, vc);
+}
+vec4 tf_interpolate_perspective(vec3 screen_bary, vec3 inv_w, vec4 va, vec4 vb, vec4 vc) {
+  return tf_interpolate(tf_perspective_weights(screen_bary, inv_w), va, vb, vc);
+}
+
+#endif // TF_BARYCENTRIC_GLSL

@@ -1,0 +1,99 @@
+// texfilter/bilinear.glsl — magnification by hand: nearest and bilinear reconstruction of one mip
+// level from texelFetch, with the wrap modes handled explicitly (no sampler state involved).
+//
+// use: int  tf_wrap(int i, int n, int mode)                             // mode: TF_WRAP_*
+// use: vec4 tf_nearest(sampler2D t, vec2 uv, int level [, int wrap])     // 1 texel
+// use: vec4 tf_bilinear(sampler2D t, vec2 uv, int level [, int wrap])    // 4 texels
+//
+// uv is normalized (0..1 across the level); level must be a valid level of t
+// (0 <= level < textureQueryLevels(t)). wrap is TF_WRAP_REPEAT, TF_WRAP_CLAMP or TF_WRAP_MIRROR
+// (the values of the harness's kWrap*: 0, 1, 2); without it TF_DEFAULT_WRAP is used.
+//
+// Formulas (Vulkan spec, "Texel Filtering" and "Wrapping Operation"; the lecture's
+// "lerp twice horizontally, once vertically"):
+//   texel space u = uv.x * width, v = uv.y * height; texel i covers [i, i + 1), centre i + 0.5.
+//   nearest:  i = floor(u), j = floor(v).
+//   bilinear: i0 = floor(u - 0.5), alpha = fract(u - 0.5), i1 = i0 + 1 (same for j, beta);
+//             top = lerp(T[i0,j0], T[i1,j0], alpha); bottom = lerp(T[i0,j1], T[i1,j1], alpha);
+//             result = lerp(top, bottom, beta).
+//   wrap (n texels): repeat i mod n; clamp (to edge) clamp(i, 0, n - 1);
+//   mirror (mirrored repeat) (n - 1) - mirror((i mod 2n) - n), mirror(a) = a >= 0 ? a : -(1 + a).
+//
+// Non-finite or huge uv are made safe (NaN -> 0, texel coordinates clamped to +-2^24) so that
+// texelFetch never gets an out-of-range coordinate.
+//
+// Options (#define before the #include):
+//   TF_DEFAULT_WRAP   wrap mode of the calls without a wrap argument (default TF_WRAP_REPEAT)
+#ifndef TF_BILINEAR_GLSL
+#define TF_BILINEAR_GLSL
+
+#define TF_WRAP_REPEAT 0
+#define TF_WRAP_CLAMP 1
+#define TF_WRAP_MIRROR 2
+
+#ifndef TF_DEFAULT_WRAP
+#define TF_DEFAULT_WRAP TF_WRAP_REPEAT
+#endif
+
+/// i mod n in [0, n) for any sign of i, n > 0 (GLSL's % is undefined for negative operands).
+int tf_imod(int i, int n) {
+  int q = i >= 0 ? i / n : -((-(i + 1)) / n) - 1; // floor division with non-negative operands only
+  return i - q * n;
+}
+
+/// Spec "Wrapping Operation": maps texel index i into [0, n) for the given TF_WRAP_* mode.
+/// Precondition: n > 0.
+int tf_wrap(int i, int n, int mode) {
+  if (mode == TF_WRAP_CLAMP) return clamp(i, 0, n - 1);
+  if (mode == TF_WRAP_MIRROR) {
+    int a = tf_imod(i, 2 * n) - n;
+    return (n - 1) - (a >= 0 ? a : -(1 + a));
+  }
+  return tf_imod(i, n);
+}
+
+/// Texel-space coordinate made safe for int conversion: NaN -> 0, clamped to +-2^24.
+vec2 tf_texel_coord(vec2 st) {
+  st = mix(st, vec2(0.0), isnan(st));
+  return clamp(st, vec2(-16777216.0), vec2(16777216.0));
+}
+
+/// Nearest texel of `level` at uv: texel floor(uv * size), wrapped. Reads 1 texel.
+vec4 tf_nearest(sampler2D t, vec2 uv, int level, int wrap) {
+  ivec2 size = textureSize(t, level);
+  ivec2 i = ivec2(floor(tf_texel_coord(uv * vec2(size))));
+  return texelFetch(t, ivec2(tf_wrap(i.x, size.x, wrap), tf_wrap(i.y, size.y, wrap)), level);
+}
+
+vec4 tf_nearest(sampler2D t, vec2 uv, int level) {
+  return tf_nearest(t, uv, level, TF_DEFAULT_WRAP);
+}
+
+/// Bilinear reconstruction of `level` at uv from its 4 nearest texel centres (i + 0.5): lerp twice
+/// horizontally, once vertically. Reads 4 texels.
+vec4 tf_bilinear(sampler2D t, vec2 uv, int level, int wrap) {
+  ivec2 size = textureSize(t, level);
+  // Texel space with centres at integers: st = uv * size - 0.5.
+  vec2 st = tf_texel_coord(uv * vec2(size) - 0.5);
+  vec2 base = floor(st);
+  vec2 w = st - base; // alpha, beta
+  ivec2 i0 = ivec2(base);
+  int x0 = tf_wrap(i0.x, size.x, wrap);
+  int x1 = tf_wrap(i0.x + 1, size.x, wrap);
+  int y0 = tf_wrap(i0.y, size.y, wrap);
+  int y1 = tf_wrap(i0.y + 1, size.y, wrap);
+  vec4 t00 = texelFetch(t, ivec2(x0, y0), level);
+  vec4 t10 = texelFetch(t, ivec2(x1, y0), level);
+  vec4 t01 = texelFetch(t, ivec2(x0, y1), level);
+  vec4 t11 = texelFetch(t, ivec2(x1, y1), level);
+  // Lerp twice horizontally, once vertically.
+  vec4 top = mix(t00, t10, w.x);
+  vec4 bottom = mix(t01, t11, w.x);
+  return mix(top, bottom, w.y);
+}
+
+vec4 tf_bilinear(sampler2D t, vec2 uv, int level) {
+  return tf_bilinear(t, uv, level, TF_DEFAULT_WRAP);
+}
+
+#endif // TF_BILINEAR_GLSL

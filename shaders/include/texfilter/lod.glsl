@@ -1,0 +1,207 @@
+// texfilter/lod.glsl — manual mip level selection: the level of detail D = log2 L from the
+// screen-space uv derivatives, as the lecture defines it and as the Vulkan spec bounds it.
+//
+// use: float tf_lod(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)                  // D = log2 L (lecture)
+// use: float tf_lod_max_component(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)    // spec's lower bound
+// use: float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso [, out float eta])
+// use: float tf_anisotropy(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)           // rho_max / rho_min
+// use: float tf_lod_lavapipe(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)         // lavapipe's log2
+// use: float tf_lod_bias_clamp(float lambda, float bias, float min_lod, float max_lod)
+// use: float tf_lod_quantize(float lambda, int fraction_bits)
+// use: float tf_fast_log2(float x)
+// use: void  tf_derivs_fine(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)         // fragment stage
+// use: void  tf_derivs_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)       // fragment stage
+// use: void  tf_derivs_quad_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)  // TF_ENABLE_QUAD_DERIVS
+//
+// duv_dx, duv_dy are d(uv)/dx and d(uv)/dy in normalized uv per pixel (dFdx(uv), dFdy(uv));
+// tex_size is the level-0 size in texels (vec2(textureSize(t, 0))). All results are relative to
+// level 0.
+//
+// Formulas:
+//   Lecture (classic texture-mapping material): L = max(sqrt((du/dx)^2 + (dv/dx)^2),
+//     sqrt((du/dy)^2 + (dv/dy)^2)) with u, v in texels; D = log2 L. Computed as 0.5 * log2(L^2),
+//     so L = 4 gives D = 2 exactly.
+//   Vulkan spec, "Scale Factor Operation": rho_x, rho_y may be any f with
+//     max(|m_ux|, |m_vx|) <= f_x <= sqrt(2) * (|m_ux| + |m_vx|); tf_lod_max_component is the lower
+//     bound (rho = max of the four abs components), tf_lod the lecture's Euclidean length.
+//     Anisotropic: rho_max = max(rho_x, rho_y), rho_min = min(rho_x, rho_y),
+//     eta = min(rho_max / rho_min, max_aniso), lambda_base = log2(rho_max / eta), which is the same
+//     as log2(max(rho_min, rho_max / max_aniso)) (the form used here: no division by rho_min).
+//   Vulkan spec, "LOD Operation": lambda' = lambda_base + bias, lambda = clamp(lambda', min, max).
+//
+// Degenerate derivatives (horizon, degenerate triangles): a NaN footprint component is treated as
+// 0 (no footprint along it); +-Inf and huge components are clamped to +-TF_LOD_FOOTPRINT_MAX texels;
+// a zero footprint gives TF_LOD_RANGE_MIN. So every function here returns a finite value, never
+// NaN or Inf. (This relies on isnan() surviving the driver's compiler; SPIR-V has no fast-math
+// unless asked for, so it does on conformant drivers.)
+//
+// Options (#define before the #include; each has a default):
+//   TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX  clamp of every D returned (default -32.0, 32.0)
+//   TF_LOD_FOOTPRINT_MAX                largest footprint component in texels (default 2^32)
+//   TF_LAVAPIPE_LOD                     if defined, tf_lod() computes log2 as lavapipe does
+//                                       (tf_lod_lavapipe): the piecewise-linear log2 of Mesa's
+//                                       gallivm (lp_build_fast_log2: floor(log2 x) - 1 + mantissa,
+//                                       exact at powers of two, up to 0.043 LOD below the exact
+//                                       value at L = 2^k * sqrt(1/ln 2)), applied to L^2 and halved,
+//                                       as lp_build_lod_selector does by default (rho not
+//                                       approximated, brilinear off). Use it when a manual filter
+//                                       must match lavapipe's hardware-sampler twin pixel for pixel.
+//   TF_NO_DERIVATIVES                   if defined, the tf_derivs_* helpers are left out (they use
+//                                       dFdx, which only fragment shaders have)
+//   TF_ENABLE_QUAD_DERIVS               if defined, tf_derivs_quad_coarse is compiled; it enables
+//                                       GL_KHR_shader_subgroup_quad itself (glslang accepts the
+//                                       #extension there) and needs a SPIR-V 1.3 target
+//                                       (--target-env vulkan1.1 or later).
+#ifndef TF_LOD_GLSL
+#define TF_LOD_GLSL
+
+#ifndef TF_LOD_RANGE_MIN
+#define TF_LOD_RANGE_MIN -32.0
+#endif
+#ifndef TF_LOD_RANGE_MAX
+#define TF_LOD_RANGE_MAX 32.0
+#endif
+#ifndef TF_LOD_FOOTPRINT_MAX
+#define TF_LOD_FOOTPRINT_MAX 4294967296.0
+#endif
+
+// Smallest L^2 fed to log2 (log2(0) is undefined in GLSL): 2^-64, i.e. D >= -32. A normal float,
+// so flushing denormals to zero cannot turn it into log2(0).
+#define TF_LOD_L2_MIN 5.4210109e-20
+
+/// Piecewise-linear log2 as Mesa's gallivm computes it (lp_build_fast_log2): for x = m * 2^e with
+/// m in [1, 2), returns e + (m - 1). Exact at powers of two; at most 0.086 below log2(x).
+/// Precondition: x > 0 and finite (normal).
+float tf_fast_log2(float x) {
+  int bits = floatBitsToInt(x);
+  float e = float(((bits >> 23) & 255) - 128);              // floor(log2 x) - 1
+  float m = intBitsToFloat((bits & 0x007fffff) | 0x3f800000); // mantissa in [1, 2)
+  return e + m;
+}
+
+/// A footprint component in texels made safe: NaN -> 0, +-Inf and huge -> +-TF_LOD_FOOTPRINT_MAX.
+vec2 tf_lod_sanitize(vec2 v) {
+  v = mix(v, vec2(0.0), isnan(v));
+  return clamp(v, vec2(-TF_LOD_FOOTPRINT_MAX), vec2(TF_LOD_FOOTPRINT_MAX));
+}
+
+/// The lecture's L^2 in texels: max(|duv_dx * size|^2, |duv_dy * size|^2), sanitized.
+float tf_lod_l2(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
+  vec2 fx = tf_lod_sanitize(duv_dx * tex_size);
+  vec2 fy = tf_lod_sanitize(duv_dy * tex_size);
+  return max(dot(fx, fx), dot(fy, fy));
+}
+
+/// D = log2 L with the exact log2 (the lecture's formula, spec's Euclidean rho).
+float tf_lod_exact(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
+  float l2 = max(tf_lod_l2(duv_dx, duv_dy, tex_size), TF_LOD_L2_MIN);
+  return clamp(0.5 * log2(l2), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX);
+}
+
+/// D = log2 L with lavapipe's piecewise-linear log2 applied to L^2 and halved, as Mesa's
+/// lp_build_lod_selector does: 0.5 * tf_fast_log2(L^2). Up to 0.043 below tf_lod_exact.
+float tf_lod_lavapipe(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
+  float l2 = max(tf_lod_l2(duv_dx, duv_dy, tex_size), TF_LOD_L2_MIN);
+  return clamp(0.5 * tf_fast_log2(l2), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX);
+}
+
+/// The level of detail D = log2 L, L = max(|duv_dx * tex_size|, |duv_dy * tex_size|) in texels.
+/// With TF_LAVAPIPE_LOD defined, uses lavapipe's log2 (tf_lod_lavapipe).
+float tf_lod(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
+#ifdef TF_LAVAPIPE_LOD
+  return tf_lod_lavapipe(duv_dx, duv_dy, tex_size);
+#else
+  return tf_lod_exact(duv_dx, duv_dy, tex_size);
+#endif
+}
+
+/// D from the Vulkan spec's lower bound of rho: the largest absolute derivative component in
+/// texels, rho = max(|du/dx|, |dv/dx|, |du/dy|, |dv/dy|).
+float tf_lod_max_component(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
+  vec2 fx = abs(tf_lod_sanitize(duv_dx * tex_size));
+  vec2 fy = abs(tf_lod_sanitize(duv_dy * tex_size));
+  float rho = max(max(fx.x, fx.y), max(fy.x, fy.y));
+  return clamp(log2(max(rho, 5.4210109e-20)), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX); // 2^-64
+}
+
+/// Anisotropic D (spec "Scale Factor Operation"): log2(rho_max / eta) with
+/// eta = min(rho_max / rho_min, max_aniso); eta is returned too (1 <= eta <= max_aniso: the number
+/// of probes an anisotropic filter takes along the major axis). max_aniso < 1 is taken as 1.
+float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso, out float eta) {
+  vec2 fx = tf_lod_sanitize(duv_dx * tex_size);
+  vec2 fy = tf_lod_sanitize(duv_dy * tex_size);
+  float rx = sqrt(dot(fx, fx));
+  float ry = sqrt(dot(fy, fy));
+  float rho_max = max(rx, ry);
+  float rho_min = min(rx, ry);
+  float a = max(max_aniso, 1.0);
+  // Clamp the eccentricity: rho_max / eta = max(rho_min, rho_max / max_aniso).
+  float rho = max(rho_min, rho_max / a);
+  eta = rho > 0.0 ? clamp(rho_max / rho, 1.0, a) : 1.0;
+  return clamp(log2(max(rho, 5.4210109e-20)), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX);
+}
+
+float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso) {
+  float eta;
+  return tf_lod_aniso(duv_dx, duv_dy, tex_size, max_aniso, eta);
+}
+
+/// The anisotropy ratio rho_max / rho_min of the footprint (spec's rho_x, rho_y as Euclidean
+/// lengths), in [1, 2^32]: 1 for a zero footprint, 2^32 when rho_min is 0 and rho_max is not.
+float tf_anisotropy(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
+  vec2 fx = tf_lod_sanitize(duv_dx * tex_size);
+  vec2 fy = tf_lod_sanitize(duv_dy * tex_size);
+  float rx = sqrt(dot(fx, fx));
+  float ry = sqrt(dot(fy, fy));
+  float rho_max = max(rx, ry);
+  float rho_min = min(rx, ry);
+  if (rho_max <= 0.0) return 1.0;
+  return clamp(rho_max / max(rho_min, rho_max * 2.3283064e-10), 1.0, 4294967296.0);
+}
+
+/// Spec "LOD Operation": lambda = clamp(lambda_base + bias, min_lod, max_lod).
+float tf_lod_bias_clamp(float lambda, float bias, float min_lod, float max_lod) {
+  return clamp(lambda + bias, min_lod, max_lod);
+}
+
+/// Truncates the fractional part of lambda to fraction_bits bits (the blend weight between the two
+/// mip levels of trilinear filtering): floor(lambda) + floor(fract(lambda) * 2^bits) / 2^bits.
+/// fraction_bits <= 0 returns lambda unchanged. Vulkan's minimum mipmapPrecisionBits is 4;
+/// lavapipe's 8-bit UNORM (AoS) path truncates the weight to 8 bits, its float path not at all.
+float tf_lod_quantize(float lambda, int fraction_bits) {
+  if (fraction_bits <= 0) return lambda;
+  float scale = exp2(float(min(fraction_bits, 23)));
+  float base = floor(lambda);
+  return base + floor((lambda - base) * scale) / scale;
+}
+
+#ifndef TF_NO_DERIVATIVES
+/// Fine derivatives: per row / column of the 2x2 quad (dFdxFine / dFdyFine). Call in uniform
+/// control flow of a fragment shader.
+void tf_derivs_fine(vec2 uv, out vec2 duv_dx, out vec2 duv_dy) {
+  duv_dx = dFdxFine(uv);
+  duv_dy = dFdyFine(uv);
+}
+
+/// Coarse derivatives as the implementation defines them (dFdxCoarse / dFdyCoarse: one per quad,
+/// which pixel's is implementation-dependent). Call in uniform control flow of a fragment shader.
+void tf_derivs_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy) {
+  duv_dx = dFdxCoarse(uv);
+  duv_dy = dFdyCoarse(uv);
+}
+
+#ifdef TF_ENABLE_QUAD_DERIVS
+#extension GL_KHR_shader_subgroup_quad : require
+/// Quad-coarse derivatives: the 2x2 quad's top-left pixel's fine derivatives (top-right minus
+/// top-left, bottom-left minus top-left) broadcast to the whole quad with subgroupQuadBroadcast.
+/// This is what lavapipe's sampler uses for implicit LOD, so a manual LOD that must match it takes
+/// these. Call in uniform control flow of a fragment shader.
+void tf_derivs_quad_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy) {
+  tf_derivs_fine(uv, duv_dx, duv_dy);
+  duv_dx = subgroupQuadBroadcast(duv_dx, 0);
+  duv_dy = subgroupQuadBroadcast(duv_dy, 0);
+}
+#endif
+#endif
+
+#endif // TF_LOD_GLSL
