@@ -75,7 +75,7 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   if (!openDevice(device, deviceName)) return kExitNoDevice;
   Renderer renderer;
   std::string error;
-  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error)) {
+  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error, filter->family == FilterFamily::Aniso)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return closeDevice(device, kExitBadInput);
   }

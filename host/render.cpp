@@ -246,17 +246,25 @@ static void createTargets(Renderer& r) {
   }
 }
 
-bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, int height, std::string& error) {
+bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, int height, std::string& error,
+                    bool withRipmap) {
   TextureData texture;
   if (!buildSceneTexture(texture, scene.texture, error)) return false;
   uint32_t maxDim = device.properties.limits.maxImageDimension2D;
-  Ripmap ripmap = buildRipmap(texture.levels[0]);
+  Ripmap ripmap;
+  if (withRipmap) {
+    ripmap = buildRipmap(texture.levels[0]);
+  } else { // a 1x1 stand-in keeps the descriptor set valid
+    ripmap.atlas.width = ripmap.atlas.height = 1;
+    ripmap.atlas.pixels.assign(1, glm::vec4(0.0f));
+  }
   if (uint32_t(ripmap.atlas.width) > maxDim || uint32_t(ripmap.atlas.height) > maxDim) {
     error = scene.texture.path + ": texture too large for this device (ripmap atlas " + std::to_string(ripmap.atlas.width) +
             "x" + std::to_string(ripmap.atlas.height) + " > " + std::to_string(maxDim) + ")";
     return false;
   }
   r.device = &device;
+  r.hasRipmap = withRipmap;
   r.width = width;
   r.height = height;
   r.wrapMode = int(scene.texture.wrap);
@@ -390,6 +398,10 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
   }
   if (settings.time && !r.queryPool) {
     error = "this device's queue has no timestamp support (--time)";
+    return false;
+  }
+  if (filter.family == FilterFamily::Aniso && !r.hasRipmap) {
+    error = std::string(filter.name) + ": the renderer was created without the ripmap";
     return false;
   }
   VkPipeline pipeline;

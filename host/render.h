@@ -37,6 +37,7 @@ struct Renderer {
   glm::mat4 viewProj = glm::mat4(1.0f);
   int wrapMode = 0;
   int ripmapBaseX = 0, ripmapBaseY = 0;
+  bool hasRipmap = false;
   size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report
   // Targets and readback.
   Image color, stats, depth;
@@ -55,7 +56,10 @@ struct Renderer {
 
 /// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
 /// Returns false with an error for bad input (e.g. an unreadable texture) — exit code 2.
-bool createRenderer(Renderer& renderer, Device& device, const Scene& scene, int width, int height, std::string& error);
+/// withRipmap = false skips building the ripmap atlas (4x the texture's memory; seconds for large
+/// textures): the aniso family's filters then refuse to render.
+bool createRenderer(Renderer& renderer, Device& device, const Scene& scene, int width, int height, std::string& error,
+                    bool withRipmap = true);
 
 void destroyRenderer(Renderer& renderer);
 
