@@ -1,0 +1,92 @@
+// texfilter/ewa_approx.glsl — approximate EWA: a few trilinear probes (textureLod, the fast
+// path) along the major axis of the footprint's ellipse, with Gaussian weights.
+//
+// Instead of reading every texel in the ellipse (texfilter/ewa.glsl), place N isotropic
+// trilinear probes on the major axis, each covering a disc of the (clamped) minor axis's size,
+// and weigh them by a Gaussian of their distance from the centre along the axis. Cost: N
+// hardware trilinear lookups (8 texels each, 4 when magnifying).
+//
+// use:
+//   vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso);
+//   vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso,
+//                      out int texels, out float lod);   // texels read (N x 8 or N x 4), level
+//   t:         a texture whose sampler does trilinear filtering (LINEAR / LINEAR / mipmap LINEAR,
+//              no anisotropy); the sampler's address mode is the wrap mode
+//   duv_dx/dy: screen-space derivatives of uv;  max_aniso: the largest major/minor ratio (>= 1)
+//
+// Options (#define before the #include):
+//   TF_EWA_APPROX_MAX_PROBES  cap on N                                          (default 8)
+//   TF_EWA_APPROX_ALPHA       Gaussian falloff along the axis, exp(-alpha s^2)  (default 2.0)
+//   (and those of texfilter/ewa.glsl, whose axis helpers this file uses)
+//
+// Formula: axes (major, minor) of the footprint's ellipse in texels (texfilter/ewa.glsl,
+// tf_ewa_axes: eigenvalues of J J^T), minor widened to major / max_aniso (eccentricity clamp);
+//   N = clamp(ceil(major / minor), 1, TF_EWA_APPROX_MAX_PROBES)   (one probe per minor-axis
+//       diameter along the major axis; no rounding to odd or even: the probes sit at the centres
+//       of N equal cells of the major axis, symmetric about uv for either parity)
+//   probe radius r = major / N  (= minor unless the cap on N binds, then larger: Feline)
+//   lod = log2(r)               (Feline: the level of the probes' isotropic footprint)
+//   probe k = 0 .. N-1 at s_k = (2k + 1 - N) / N along the major semi-axis, in [-1 + 1/N, 1 - 1/N]
+//   weight w_k = exp(-alpha s_k^2) (the EWA Gaussian restricted to the axis), normalised.
+//
+// Papers: J. McCormack, R. Perry, K. Farkas, N. Jouppi, "Feline: Fast Elliptical Lines for
+// Anisotropic Texture Mapping" (SIGGRAPH 1999): probes along the major axis, N from the
+// eccentricity, level from major / N, Gaussian probe weights; P. Mavridis and G. Papaioannou,
+// "High Quality Elliptical Texture Filtering on GPU" (I3D 2011): the same on the GPU with
+// hardware trilinear probes, as an approximation of EWA (Heckbert 1989).
+#ifndef TF_EWA_APPROX_GLSL
+#define TF_EWA_APPROX_GLSL
+
+#include "texfilter/ewa.glsl"
+
+#ifndef TF_EWA_APPROX_MAX_PROBES
+#define TF_EWA_APPROX_MAX_PROBES 8
+#endif
+#ifndef TF_EWA_APPROX_ALPHA
+#define TF_EWA_APPROX_ALPHA 2.0
+#endif
+
+vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso,
+                   out int texels, out float lod) {
+  uv = clamp(mix(uv, vec2(0.0), isnan(uv)), vec2(-16384.0), vec2(16384.0));
+  // Convert the derivatives to texels of level 0
+  vec2 base = vec2(textureSize(t, 0));
+  vec2 jx = duv_dx * base;
+  vec2 jy = duv_dy * base;
+  tf_ewa_sanitize(jx, jy);
+
+  // Compute EWA ellipse axes
+  vec4 axes = tf_ewa_axes(jx, jy);
+  // Clamp ellipse eccentricity
+  axes = tf_ewa_clamp(axes, max_aniso);
+  float major = axes.z;
+  float minor = axes.w;
+
+  // Number of probes from the clamped eccentricity, capped
+  float ratio = minor > 0.0 ? major / minor : 1.0;
+  int n = clamp(int(ceil(ratio - 1e-3)), 1, TF_EWA_APPROX_MAX_PROBES);
+  // Level of each probe: its radius major / N (Feline), never below the minor axis
+  float radius = max(major / float(n), minor);
+  lod = radius > 0.0 ? log2(radius) : -16.0;
+
+  // Probes along the major axis with Gaussian weights
+  vec2 axis = axes.xy * major / base; // major semi-axis vector in uv
+  vec4 sum = vec4(0.0);
+  float wsum = 0.0;
+  for (int k = 0; k < n; ++k) {
+    float s = float(2 * k + 1 - n) / float(n);
+    float w = exp(-float(TF_EWA_APPROX_ALPHA) * s * s);
+    sum += w * textureLod(t, uv + s * axis, lod);
+    wsum += w;
+  }
+  texels = n * (lod > 0.0 ? 8 : 4);
+  return sum / wsum;
+}
+
+vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso) {
+  int texels;
+  float lod;
+  return tf_ewa_approx(t, uv, duv_dx, duv_dy, max_aniso, texels, lod);
+}
+
+#endif

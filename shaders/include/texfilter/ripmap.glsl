@@ -1,0 +1,134 @@
+// texfilter/ripmap.glsl — ripmap sampling by hand: separate x and y levels for axis-aligned
+// anisotropy, quadrilinear blending, read with texelFetch from the classic ripmap atlas.
+//
+// A ripmap stores every level (i, j) of size max(1, w >> i) x max(1, h >> j): the image
+// downsampled i times along x and j times along y (4x the memory of the base image, against the
+// mip chain's 4/3). A footprint that is long along u and short along v picks a coarse x level
+// and a fine y level, so it does not overblur along v as an isotropic mip level would. It only
+// helps axis-aligned anisotropy: a diagonal footprint falls back to the blur of its bounding box.
+//
+// use:
+//   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size);
+//   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap);
+//   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap,
+//                  out int texels, out vec2 level);   // texels read (4..16), the (x, y) level used
+//   vec2  tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size);   // the (x, y) level, clamped
+//   ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij);                  // atlas origin of level (i, j)
+//   atlas:     the ripmap atlas (level 0 of a sampler2D; the sampler's filter does not matter)
+//   uv:        normalized texture coordinates of the base image
+//   duv_dx/dy: screen-space derivatives of uv (dFdx(uv), dFdy(uv))
+//   base_size: size of level (0, 0) in texels (the image's size, not the atlas's)
+//   wrap:      TF_WRAP_REPEAT (default), TF_WRAP_CLAMP or TF_WRAP_MIRROR (texfilter/bilinear.glsl)
+//
+// Atlas layout (the classic one): level (i, j) sits at
+//   x = sum over i' < i of max(1, w >> i'),   y = sum over j' < j of max(1, h >> j'),
+// computed here from base_size, in closed form: for i <= floor(log2 w) every term is w >> i', and
+//   sum_{i' < i} (w >> i') = 2 (w - (w >> i)) - bitCount(w) + bitCount(w >> i)
+// (from sum_{k >= 0} floor(w / 2^k) = 2w - popcount(w)). The atlas is
+// (2w - bitCount(w)) x (2h - bitCount(h)) texels; x levels i = 0 .. floor(log2 w), likewise y.
+//
+// Formula:
+//   extent along u: e_u = max(|du/dx|, |du/dy|) * w,  x level = clamp(log2 e_u, 0, last_x)
+//   extent along v: e_v = max(|dv/dx|, |dv/dy|) * h,  y level = clamp(log2 e_v, 0, last_y)
+//   result = sum over i in {floor(lx), floor(lx)+1}, j in {floor(ly), floor(ly)+1} of
+//            wx(i) wy(j) bilinear_ij(uv),  wx = (1 - fract(lx), fract(lx)), wy likewise.
+//   bilinear_ij wraps its four texel indices in the level's own size, then adds the level's atlas
+//   origin, so a level never bleeds into its neighbours in the atlas. Levels with weight 0 are
+//   skipped (4 texels when magnifying or on exact levels, 16 in general).
+// Degenerate derivatives (0, NaN, Inf) give level 0 or the last level: always a finite colour.
+//
+// Paper: L. Williams, "Pyramidal Parametrics" (SIGGRAPH 1983) for the mip pyramid and its
+// trilinear blend, applied per axis; the ripmap's limits (4x memory, axis-aligned footprints only)
+// are discussed with the other anisotropic schemes in McCormack et al., "Feline: Fast Elliptical
+// Lines for Anisotropic Texture Mapping" (SIGGRAPH 1999).
+#ifndef TF_RIPMAP_GLSL
+#define TF_RIPMAP_GLSL
+
+#include "texfilter/bilinear.glsl"
+
+// Atlas origin of level (i, j); i and j must lie in [0, floor(log2 size)] (see the header).
+ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij) {
+  ivec2 n = max(base_size, ivec2(1));
+  ivec2 m = n >> ij;
+  return 2 * (n - m) - bitCount(n) + bitCount(m);
+}
+
+// The (x, y) ripmap level of a footprint: log2 of its texel extent along u and along v, clamped
+// to [0, last level] per axis. NaN / Inf / 0 derivatives give a finite level.
+vec2 tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size) {
+  ivec2 n = max(base_size, ivec2(1));
+  vec2 last = vec2(findMSB(n));
+  // Compute the footprint's texel extent along each axis
+  vec2 extent = max(abs(duv_dx), abs(duv_dy)) * vec2(n);
+  // log2 of the extent; the comparisons are false for NaN, so NaN becomes level 0
+  vec2 level;
+  level.x = extent.x > 1.0 ? log2(min(extent.x, 1e30)) : 0.0;
+  level.y = extent.y > 1.0 ? log2(min(extent.y, 1e30)) : 0.0;
+  return min(level, last);
+}
+
+// Bilinear filtering of ripmap level (i, j) with texelFetch, wrapped in the level's own rectangle.
+vec4 tf_ripmap_bilinear(sampler2D atlas, vec2 uv, ivec2 base_size, ivec2 ij, int wrap) {
+  ivec2 n = max(base_size, ivec2(1));
+  ivec2 size = max(n >> ij, ivec2(1));
+  ivec2 origin = tf_ripmap_offset(n, ij);
+  vec2 st = uv * vec2(size) - 0.5;
+  vec2 fl = floor(st);
+  vec2 f = st - fl;
+  ivec2 i0 = ivec2(fl);
+  int x0 = origin.x + tf_wrap(i0.x, size.x, wrap);
+  int x1 = origin.x + tf_wrap(i0.x + 1, size.x, wrap);
+  int y0 = origin.y + tf_wrap(i0.y, size.y, wrap);
+  int y1 = origin.y + tf_wrap(i0.y + 1, size.y, wrap);
+  vec4 t00 = texelFetch(atlas, ivec2(x0, y0), 0);
+  vec4 t10 = texelFetch(atlas, ivec2(x1, y0), 0);
+  vec4 t01 = texelFetch(atlas, ivec2(x0, y1), 0);
+  vec4 t11 = texelFetch(atlas, ivec2(x1, y1), 0);
+  return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
+}
+
+vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap,
+               out int texels, out vec2 level) {
+  ivec2 n = max(base_size, ivec2(1));
+  ivec2 last = findMSB(n);
+  // Keep uv finite and small: NaN -> 0; repeat / mirror reduced by their period (exact in the
+  // texel indices, and it keeps float precision for large uv); clamp needs no more than [-1, 2].
+  uv = mix(uv, vec2(0.0), isnan(uv));
+  uv = clamp(uv, vec2(-16384.0), vec2(16384.0));
+  if (wrap == TF_WRAP_REPEAT) uv = fract(uv);
+  else if (wrap == TF_WRAP_MIRROR) uv -= 2.0 * floor(0.5 * uv);
+  else uv = clamp(uv, vec2(-1.0), vec2(2.0));
+
+  // Choose the x level from the extent along u and the y level from the extent along v
+  level = tf_ripmap_level(duv_dx, duv_dy, n);
+  ivec2 i0 = ivec2(floor(level));
+  vec2 f = level - vec2(i0);
+  ivec2 i1 = min(i0 + 1, last);
+
+  // Blend the four neighbouring levels (quadrilinear); skip levels whose weight is 0
+  vec4 sum = vec4(0.0);
+  texels = 0;
+  for (int k = 0; k < 4; ++k) {
+    bool upperX = (k & 1) != 0;
+    bool upperY = (k & 2) != 0;
+    float w = (upperX ? f.x : 1.0 - f.x) * (upperY ? f.y : 1.0 - f.y);
+    if (w > 0.0) {
+      ivec2 ij = ivec2(upperX ? i1.x : i0.x, upperY ? i1.y : i0.y);
+      sum += w * tf_ripmap_bilinear(atlas, uv, n, ij, wrap);
+      texels += 4;
+    }
+  }
+  return sum;
+}
+
+vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap) {
+  int texels;
+  vec2 level;
+  return tf_ripmap(atlas, uv, duv_dx, duv_dy, base_size, wrap, texels, level);
+}
+
+vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size) {
+  return tf_ripmap(atlas, uv, duv_dx, duv_dy, base_size, TF_WRAP_REPEAT);
+}
+
+#endif
