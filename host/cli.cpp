@@ -30,6 +30,8 @@ bool loadSceneForCommand(Scene& scene, CommonOptions& options) {
   if (options.height > 0) scene.height = options.height;
   if (options.affine) scene.affineUv = true;
   options.settings.affineUv = scene.affineUv;
+  options.settings.emulation = (options.emulateLavapipe ? tf::kEmulateLavapipe : 0) |
+                               (options.mipFractionBits << tf::kEmulateFractionShift);
   if (!parseDerivMode(options.settings.derivMode, options.derivs, error)) {
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     return false;

@@ -16,6 +16,8 @@ struct CommonOptions {
   RenderSettings settings;
   std::string derivs = "fine"; // --derivs fine|coarse
   bool affine = false;         // --affine: force affine uv
+  bool emulateLavapipe = false;// --emulate-lavapipe
+  int mipFractionBits = 0;     // --mip-fraction-bits
 };
 
 /// Loads the scene and applies size / affine overrides. Prints "file:line: message" on error.

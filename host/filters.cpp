@@ -31,6 +31,7 @@ static const std::vector<FilterInfo> kFilters = {
     {"mip-nearest", "manual LOD D = log2 L, bilinear in the nearest level (texelFetch)", FilterFamily::Classic, kFilterMipNearest, "hw-mip-nearest", kTrilinear, true, false, -1},
     {"trilinear", "manual LOD D = log2 L, bilinear on floor(D) and floor(D)+1 blended (texelFetch)", FilterFamily::Classic, kFilterTrilinear, "hw-trilinear", kTrilinear, true, false, -1},
     {"trilinear-lod", "manual LOD, hardware filtering through textureLod (the fast path)", FilterFamily::Classic, kFilterTrilinearLod, "hw-trilinear", kTrilinear, true, false, -1},
+    {"trilinear-grad", "manual LOD, hardware filtering through textureGrad of an isotropic 2^D footprint", FilterFamily::Classic, kFilterTrilinearGrad, "hw-trilinear", kTrilinear, true, false, -1},
     {"ripmap", "manual ripmap: separate x/y levels, quadrilinear, axis-aligned anisotropy", FilterFamily::Aniso, kFilterRipmap, "hw-trilinear", kTrilinear, true, false, -1},
     {"ewa", "manual EWA (Heckbert 1989): Gaussian weights, eccentricity clamp, two-level blend", FilterFamily::Aniso, kFilterEwa, "hw-aniso16", kTrilinear, true, false, -1},
     {"ewa-approx", "a few trilinear probes along the ellipse's major axis (Feline-style)", FilterFamily::Aniso, kFilterEwaApprox, "hw-aniso16", kTrilinear, true, false, -1},

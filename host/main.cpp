@@ -24,7 +24,10 @@ static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--derivs", o.derivs, "manual filters' derivatives: fine (dFdxFine) or coarse (2x2 quad, as lavapipe)")
       ->check(CLI::IsMember({"fine", "coarse"}));
   cmd->add_flag("--affine", o.affine, "interpolate uv affinely in screen space (shows the perspective error)");
-  cmd->add_flag("--ewa-lavapipe", o.settings.lavapipeMode, "ewa: emulate lavapipe's anisotropic filter (one level, nearest texels, no clamp)");
+  cmd->add_flag("--emulate-lavapipe", o.emulateLavapipe,
+                "emulate lavapipe's sampler: its piecewise-linear log2 for D; ewa: its EWA (one level, nearest texels, no clamp)");
+  cmd->add_option("--mip-fraction-bits", o.mipFractionBits, "trilinear: truncate the blend fraction to N bits (0 = exact)")
+      ->check(CLI::Range(0, 15));
 }
 
 static int runFilters() {
@@ -127,6 +130,7 @@ int main(int argc, char** argv) {
   addCommonOptions(benchCmd, bench.common);
   benchCmd->add_option("--filters", bench.filters, "comma-separated filter names (default: the manual filters)");
   benchCmd->add_option("--frames", bench.frames, "timed frames per filter (median; default 9)")->check(CLI::Range(5, 32));
+  benchCmd->add_option("--rounds", bench.rounds, "interleaved rounds (median; default 3)")->check(CLI::Range(1, 15));
   benchCmd->add_flag("--aniso-sweep", bench.anisoSweep, "also print cost against max_aniso 1, 2, 4, 8, 16");
 
   ViewCommand view;

@@ -87,10 +87,15 @@ static void createLayouts(Renderer& r) {
   VK_CHECK(vkAllocateDescriptorSets(r.device->device, &alloc, &r.descriptorSet));
 }
 
-static VkPipeline createPipeline(Renderer& r, VkShaderModule vert, VkShaderModule frag, int shaderId) {
-  VkSpecializationMapEntry entry = {0, 0, sizeof(int32_t)};
-  int32_t specId = shaderId;
-  VkSpecializationInfo spec = {1, &entry, sizeof(specId), &specId};
+/// The specialization constants of harness.glsl (constant_id 0..3).
+struct PipelineKey {
+  int shaderId, emulation, wrapMode, derivMode;
+};
+
+static VkPipeline createPipeline(Renderer& r, VkShaderModule vert, VkShaderModule frag, const PipelineKey& key) {
+  VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
+  static_assert(sizeof(PipelineKey) == 16);
+  VkSpecializationInfo spec = {4, entries, sizeof(key), &key};
   VkPipelineShaderStageCreateInfo stages[2] = {};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main", nullptr};
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main", &spec};
@@ -145,13 +150,16 @@ static VkPipeline createPipeline(Renderer& r, VkShaderModule vert, VkShaderModul
   return pipeline;
 }
 
-static bool filterPipeline(Renderer& r, const FilterInfo& filter, VkPipeline& pipeline, std::string& error) {
-  auto found = r.pipelines.find(filter.name);
+static bool filterPipeline(Renderer& r, const FilterInfo& filter, const RenderSettings& s, VkPipeline& pipeline,
+                           std::string& error) {
+  PipelineKey constants = {filter.shaderId, s.emulation, r.wrapMode, s.derivMode};
+  std::string key = std::string(filter.name) + "#" + std::to_string(s.emulation) + "#" + std::to_string(s.derivMode);
+  auto found = r.pipelines.find(key);
   if (found != r.pipelines.end()) { pipeline = found->second; return true; }
   VkShaderModule vert, frag;
   if (!loadShader(r, "scene.vert", vert, error) || !loadShader(r, familyShader(filter.family), frag, error)) return false;
-  pipeline = createPipeline(r, vert, frag, filter.shaderId);
-  r.pipelines[filter.name] = pipeline;
+  pipeline = createPipeline(r, vert, frag, constants);
+  r.pipelines[key] = pipeline;
   return true;
 }
 
@@ -286,6 +294,7 @@ void destroyRenderer(Renderer& r) {
   vkDestroySampler(device, r.ripmapSampler, nullptr);
   if (r.queryPool) vkDestroyQueryPool(device, r.queryPool, nullptr);
   vkDestroyDescriptorPool(device, r.descriptorPool, nullptr);
+  if (r.drawSetPool) vkDestroyDescriptorPool(device, r.drawSetPool, nullptr);
   vkDestroyPipelineLayout(device, r.pipelineLayout, nullptr);
   vkDestroyDescriptorSetLayout(device, r.setLayout, nullptr);
   destroyImage(r.texture, *r.device);
@@ -305,12 +314,9 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   pc.lodBias = s.lodBias;
   pc.maxAniso = s.maxAniso;
   pc.ripmapBase = glm::ivec2(r.ripmapBaseX, r.ripmapBaseY);
-  pc.derivMode = s.derivMode;
-  pc.wrapMode = r.wrapMode;
   pc.spp = s.spp;
   pc.affineUv = s.affineUv ? 1 : 0;
   pc.costFilter = s.costOf >= 0 ? s.costOf : filter.costOf;
-  pc.lavapipeMode = s.lavapipeMode ? 1 : 0;
   return pc;
 }
 
@@ -405,7 +411,7 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
     return false;
   }
   VkPipeline pipeline;
-  if (!filterPipeline(r, filter, pipeline, error)) return false;
+  if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
   writeDescriptors(r, filterSampler(r, filter, settings.lodBias));
 
   int frames = std::clamp(settings.frames, 1, kMaxFrames);
@@ -441,4 +447,107 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
   copyReadback(r, output);
   output.gpuMs = (settings.time && r.queryPool) ? medianDrawMs(r, frames) : -1.0;
   return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The viewer's path: draws recorded into the caller's command buffer.
+
+static VkDescriptorSet drawSet(Renderer& r, const FilterInfo& filter) {
+  auto found = r.drawSets.find(filter.name);
+  if (found != r.drawSets.end()) return found->second;
+  if (!r.drawSetPool) {
+    uint32_t sets = uint32_t(allFilters().size());
+    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * sets}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets}};
+    VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = sets;
+    poolInfo.poolSizeCount = 2;
+    poolInfo.pPoolSizes = sizes;
+    VK_CHECK(vkCreateDescriptorPool(r.device->device, &poolInfo, nullptr, &r.drawSetPool));
+  }
+  VkDescriptorSetAllocateInfo alloc = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = r.drawSetPool;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &r.setLayout;
+  VkDescriptorSet set;
+  VK_CHECK(vkAllocateDescriptorSets(r.device->device, &alloc, &set));
+  r.drawSets[filter.name] = set;
+  return set;
+}
+
+bool recordFilterDraw(Renderer& r, VkCommandBuffer cmd, const FilterInfo& filter, const RenderSettings& settings,
+                      VkRect2D area, bool clear, std::string& error) {
+  if (filter.manual && settings.derivMode == tf::kDerivsCoarse && !r.device->quadDerivatives) {
+    error = "--derivs coarse needs subgroup quad operations in fragment shaders, which this device lacks";
+    return false;
+  }
+  VkPipeline pipeline;
+  if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
+  // writeDescriptors writes r.descriptorSet: point it at this filter's set for the write.
+  VkDescriptorSet set = drawSet(r, filter);
+  std::swap(set, r.descriptorSet);
+  writeDescriptors(r, filterSampler(r, filter, settings.lodBias));
+  std::swap(set, r.descriptorSet);
+
+  VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  VkRenderingAttachmentInfo colors[2] = {};
+  VkImageView views[2] = {r.color.view, r.stats.view};
+  for (int i = 0; i < 2; ++i) {
+    colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+    colors[i].imageView = views[i];
+    colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colors[i].loadOp = load;
+    colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  }
+  colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};     // as recordFrame
+  colors[1].clearValue.color = {{0.0f, -1000.0f, 0.0f, 0.0f}};
+  VkRenderingAttachmentInfo depth = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = r.depth.view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = load;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo info = {VK_STRUCTURE_TYPE_RENDERING_INFO};
+  info.renderArea = area;
+  info.layerCount = 1;
+  info.colorAttachmentCount = 2;
+  info.pColorAttachments = colors;
+  info.pDepthAttachment = &depth;
+
+  PushConstants pc = pushConstants(r, filter, settings);
+  vkCmdBeginRendering(cmd, &info);
+  VkViewport viewport = {0.0f, 0.0f, float(r.width), float(r.height), 0.0f, 1.0f};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &area);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &set, 0, nullptr);
+  vkCmdPushConstants(cmd, r.pipelineLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
+  vkCmdDraw(cmd, r.vertexCount, 1, 0, 0);
+  vkCmdEndRendering(cmd);
+  return true;
+}
+
+void replaceShader(Renderer& r, const std::string& name, const std::vector<uint32_t>& spirv) {
+  VkDevice device = r.device->device;
+  VK_CHECK(vkDeviceWaitIdle(device));
+  for (auto it = r.pipelines.begin(); it != r.pipelines.end();) {
+    const FilterInfo* filter = findFilter(it->first);
+    bool uses = name == "scene.vert" || (filter && name == familyShader(filter->family));
+    if (uses) {
+      vkDestroyPipeline(device, it->second, nullptr);
+      it = r.pipelines.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  auto old = r.shaders.find(name);
+  if (old != r.shaders.end()) {
+    vkDestroyShaderModule(device, old->second, nullptr);
+    r.shaders.erase(old);
+  }
+  VkShaderModuleCreateInfo info = {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = spirv.size() * sizeof(uint32_t);
+  info.pCode = spirv.data();
+  VkShaderModule module;
+  VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
+  r.shaders[name] = module;
 }

@@ -15,7 +15,7 @@ struct RenderSettings {
   int derivMode = 0;        // kDerivsFine or kDerivsCoarse (--derivs)
   int spp = 16;             // supersample: spp x spp samples per pixel (--spp)
   bool affineUv = false;    // interpolate uv affinely (the classic error), scene or --affine
-  bool lavapipeMode = false;// ewa: emulate lavapipe's anisotropic filter (--ewa-lavapipe)
+  int emulation = 0;        // kEmulate* bits: --emulate-lavapipe, --mip-fraction-bits
   int costOf = -1;          // debug-cost: kFilter* whose cost is shown; -1: the filter's default
   int frames = 1;           // frames drawn; with timing, the median of their draw times is reported
   bool time = false;        // measure draw time with timestamp queries
@@ -52,6 +52,9 @@ struct Renderer {
   std::map<std::string, VkShaderModule> shaders;
   std::map<std::string, VkPipeline> pipelines;
   std::map<std::string, VkSampler> samplers;
+  // recordFilterDraw: one descriptor set per filter, so one command buffer can draw several.
+  VkDescriptorPool drawSetPool = VK_NULL_HANDLE;
+  std::map<std::string, VkDescriptorSet> drawSets;
 };
 
 /// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
@@ -67,6 +70,20 @@ void destroyRenderer(Renderer& renderer);
 /// the device cannot honour (e.g. coarse derivatives without quad subgroup operations).
 bool renderFilter(Renderer& renderer, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
                   std::string& error);
+
+/// Records one filter's draw into the caller's command buffer (the viewer's path: no submit, no
+/// timestamps, no readback). Renders with dynamic rendering into `area` of the colour, stats and
+/// depth targets, scissored to it; clear = true clears the area first, false loads what is there.
+/// The camera is renderer.viewProj (set it before recording). Preconditions: colour and stats are
+/// in COLOR_ATTACHMENT_OPTIMAL, depth in DEPTH_ATTACHMENT_OPTIMAL, and no earlier recording of the
+/// same filter is still executing (its descriptor set is rewritten here). Errors as renderFilter.
+bool recordFilterDraw(Renderer& renderer, VkCommandBuffer commands, const FilterInfo& filter,
+                      const RenderSettings& settings, VkRect2D area, bool clear, std::string& error);
+
+/// Replaces the shader module `name` ("classic.frag", "scene.vert", ...) with new SPIR-V (hot
+/// reload): waits for the device to idle, destroys the pipelines built from the old module (they
+/// are rebuilt on next use) and the old module.
+void replaceShader(Renderer& renderer, const std::string& name, const std::vector<uint32_t>& spirv);
 
 /// Folder the SPIR-V is loaded from: $TEXFILTER_SHADER_DIR, then <exe>/../share/texfilter/shaders
 /// (an install), then the build tree.

@@ -2,7 +2,7 @@
 // aniso.frag — the anisotropic filter family of the harness:
 //   kFilterRipmap     ripmap         tf_ripmap on ripmapAtlas (level (0,0) = pc.ripmapBase)
 //   kFilterEwa        ewa            tf_ewa, eccentricity clamped at pc.maxAniso; with
-//                                    pc.lavapipeMode != 0, tf_ewa_lavapipe (lavapipe's own EWA:
+//                                    (kEmulation & kEmulateLavapipe) != 0, tf_ewa_lavapipe (lavapipe's own EWA:
 //                                    one truncated level, nearest texels, no clamp)
 //   kFilterEwaApprox  ewa-approx     tf_ewa_approx: trilinear probes through sceneTexture's
 //                                    sampler (the host gives it trilinear filtering, no aniso)
@@ -46,20 +46,20 @@ vec3 costColor(int texels) {
 vec4 runFilter(int filterId, vec2 uv, vec2 duvDx, vec2 duvDy, out int texels, out float lod) {
   texels = 0;
   lod = kNoLod;
-  if (filterId == kFilterEwa && pc.lavapipeMode != 0) {
-    return tf_ewa_lavapipe(sceneTexture, uv, duvDx, duvDy, pc.wrapMode, texels, lod);
+  if (filterId == kFilterEwa && (kEmulation & kEmulateLavapipe) != 0) {
+    return tf_ewa_lavapipe(sceneTexture, uv, duvDx, duvDy, kWrapMode, texels, lod);
   }
   float biasScale = exp2(pc.lodBias);
   vec2 dx = duvDx * biasScale;
   vec2 dy = duvDy * biasScale;
   if (filterId == kFilterRipmap) {
     vec2 level;
-    vec4 c = tf_ripmap(ripmapAtlas, uv, dx, dy, pc.ripmapBase, pc.wrapMode, texels, level);
+    vec4 c = tf_ripmap(ripmapAtlas, uv, dx, dy, pc.ripmapBase, kWrapMode, texels, level);
     lod = max(level.x, level.y);
     return c;
   }
   if (filterId == kFilterEwa) {
-    return tf_ewa(sceneTexture, uv, dx, dy, pc.maxAniso, pc.wrapMode, texels, lod);
+    return tf_ewa(sceneTexture, uv, dx, dy, pc.maxAniso, kWrapMode, texels, lod);
   }
   if (filterId == kFilterEwaApprox) {
     return tf_ewa_approx(sceneTexture, uv, dx, dy, pc.maxAniso, texels, lod);

@@ -5,12 +5,13 @@
 //   mip-nearest, trilinear manual D + texelFetch bilinear (texfilter/trilinear.glsl)
 //   trilinear-lod          manual D + one textureLod through the hardware trilinear sampler (the
 //                          host binds sceneTexture with LINEAR/LINEAR/mipmapMode LINEAR here)
+//   trilinear-grad         manual D + one textureGrad with an isotropic 2^D-texel footprint
 //   debug-lod              D as a colour ramp (below)
 //   debug-aniso            rho_max / rho_min as a colour ramp (below)
-// Inputs: harnessUv() (perspective or affine), harnessDerivatives() (pc.derivMode: fine or
-// quad-coarse), pc.lodBias (added to D), pc.wrapMode (kWrap* = TF_WRAP_*).
-// pc.lavapipeMode: 0 = exact LOD (log2); nonzero = emulate lavapipe's sampler for the
-// manual-vs-twin comparisons: bit 0 set: D with lavapipe's piecewise-linear log2
+// Inputs: harnessUv() (perspective or affine), harnessDerivatives() (kDerivMode: fine or
+// quad-coarse), pc.lodBias (added to D), kWrapMode (kWrap* = TF_WRAP_*).
+// kEmulation (specialization constant): 0 = exact LOD (log2); otherwise emulate lavapipe's sampler
+// for the manual-vs-twin comparisons: bit 0 set: D with lavapipe's piecewise-linear log2
 // (tf_lod_lavapipe); bits 8..11: the number of bits the trilinear blend fraction is truncated to
 // (0 = exact; 8 = lavapipe's 8-bit UNORM path; 4 = Vulkan's minimum mipmapPrecisionBits).
 // Mip-nearest on lavapipe rounds the exact log2 when no LOD bias is set, so it keeps the exact D
@@ -74,9 +75,9 @@ void main() {
 
   vec2 size = vec2(textureSize(sceneTexture, 0));
   int levels = textureQueryLevels(sceneTexture);
-  int wrap = pc.wrapMode;
-  bool lavapipeLog2 = (pc.lavapipeMode & 1) != 0;
-  int fractionBits = (pc.lavapipeMode >> 8) & 15;
+  const int wrap = kWrapMode;
+  const bool lavapipeLog2 = (kEmulation & kEmulateLavapipe) != 0;
+  const int fractionBits = (kEmulation >> kEmulateFractionShift) & 15;
 
   // D = log2 L (+ bias, spec "LOD Operation"; the level clamp happens in the filters).
   float exactD = tf_lod_exact(duvDx, duvDy, size) + pc.lodBias;
@@ -108,6 +109,12 @@ void main() {
   }
   case kFilterTrilinearLod: {
     color = tf_trilinear_lod_lambda(sceneTexture, uv, d);
+    bool blend = d > 0.0 && d < float(levels - 1) && fract(d) > 0.0;
+    stats = vec2(blend ? 8.0 : 4.0, d);
+    break;
+  }
+  case kFilterTrilinearGrad: {
+    color = tf_trilinear_grad_lambda(sceneTexture, uv, d);
     bool blend = d > 0.0 && d < float(levels - 1) && fract(d) > 0.0;
     stats = vec2(blend ? 8.0 : 4.0, d);
     break;

@@ -9,6 +9,9 @@
 #include "harness_vertices.glsl"
 
 layout(constant_id = 0) const int kFilterId = 0;
+layout(constant_id = 1) const int kEmulation = 0; // kEmulate* bits of shared.h
+layout(constant_id = 2) const int kWrapMode = 0;  // kWrap* (= TF_WRAP_*) of the scene texture
+layout(constant_id = 3) const int kDerivMode = 0; // kDerivs* (--derivs)
 
 layout(set = 0, binding = kBindingTexture) uniform sampler2D sceneTexture;
 layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;
@@ -33,7 +36,7 @@ vec2 harnessUv() {
 void harnessDerivatives(vec2 uv, out vec2 duvDx, out vec2 duvDy) {
   duvDx = dFdxFine(uv);
   duvDy = dFdyFine(uv);
-  if (pc.derivMode == kDerivsCoarse) {
+  if (kDerivMode == kDerivsCoarse) {
     duvDx = subgroupQuadBroadcast(duvDx, 0);
     duvDy = subgroupQuadBroadcast(duvDy, 0);
   }

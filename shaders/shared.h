@@ -33,7 +33,14 @@ TF_CONST kWrapMirror = 2;
 TF_CONST kDerivsFine = 0;   // dFdxFine/dFdyFine: per row/column
 TF_CONST kDerivsCoarse = 1; // the 2x2 quad's top-left derivatives, as lavapipe's sampler computes them
 
-// Filter ids: the specialization constant (constant_id = 0) of the family shader.
+// Specialization constants of every harness fragment shader (folded at pipeline creation, so
+// the options cost nothing per pixel): constant_id 0 = filter id, 1 = emulation bits, 2 = wrap mode,
+// 3 = derivative mode.
+TF_CONST kEmulateLavapipe = 1;          // bit 0: lavapipe's piecewise-linear log2 for D (classic)
+                                        //        and lavapipe's own EWA for ewa (aniso)
+TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction truncated to N bits
+
+// Filter ids (constant_id = 0).
 TF_CONST kFilterHardware = 0;   // hw-*: texture() through the sampler the host configured
 TF_CONST kFilterNearest = 1;
 TF_CONST kFilterBilinear = 2;
@@ -47,6 +54,7 @@ TF_CONST kFilterEwa = 9;
 TF_CONST kFilterEwaApprox = 10;
 TF_CONST kFilterDebugCost = 11;
 TF_CONST kFilterSupersample = 12;
+TF_CONST kFilterTrilinearGrad = 13;
 
 // Push constants: one block shared by every pipeline (<= 128 bytes, the guaranteed minimum).
 #ifdef __cplusplus
@@ -59,12 +67,9 @@ layout(push_constant) uniform PushConstants {
   float lodBias;      // added to D (--lod-bias)
   float maxAniso;     // anisotropy clamp for ewa / ewa-approx (--max-aniso)
   ivec2 ripmapBase;   // level (0,0) size of the ripmap atlas
-  int derivMode;      // kDerivs*
-  int wrapMode;       // kWrap*
   int spp;            // supersample: spp x spp samples per pixel
   int affineUv;       // 1: interpolate uv affinely in screen space (noperspective) to show the error
   int costFilter;     // debug-cost: which filter's cost is shown (a kFilter* id)
-  int lavapipeMode;   // ewa: 1 = match lavapipe's anisotropic sampler (one level, nearest, no clamp)
 #ifdef __cplusplus
 };
 static_assert(sizeof(PushConstants) <= 128, "push constants must fit the guaranteed 128 bytes");

@@ -2,6 +2,7 @@
 // level from texelFetch, with the wrap modes handled explicitly (no sampler state involved).
 //
 // use: int  tf_wrap(int i, int n, int mode)                             // mode: TF_WRAP_*
+// use: ivec2 tf_wrap_pair(int i, int n, int mode)                       // (wrap(i), wrap(i + 1))
 // use: vec4 tf_nearest(sampler2D t, vec2 uv, int level [, int wrap])     // 1 texel
 // use: vec4 tf_bilinear(sampler2D t, vec2 uv, int level [, int wrap])    // 4 texels
 //
@@ -36,9 +37,13 @@
 #endif
 
 /// i mod n in [0, n) for any sign of i, n > 0 (GLSL's % is undefined for negative operands).
+/// The quotient comes from a float division (fast everywhere; integer division is not, e.g. on
+/// CPUs' SIMD units) and one correction step makes the result exact for |i| < 2^24.
 int tf_imod(int i, int n) {
-  int q = i >= 0 ? i / n : -((-(i + 1)) / n) - 1; // floor division with non-negative operands only
-  return i - q * n;
+  int r = i - n * int(floor(float(i) / float(n)));
+  r += r < 0 ? n : 0;
+  r -= r >= n ? n : 0;
+  return r;
 }
 
 /// Spec "Wrapping Operation": maps texel index i into [0, n) for the given TF_WRAP_* mode.
@@ -50,6 +55,17 @@ int tf_wrap(int i, int n, int mode) {
     return (n - 1) - (a >= 0 ? a : -(1 + a));
   }
   return tf_imod(i, n);
+}
+
+/// The wrapped pair (wrap(i), wrap(i + 1)) that a bilinear footprint needs, with one modulo for
+/// repeat instead of two.
+ivec2 tf_wrap_pair(int i, int n, int mode) {
+  if (mode == TF_WRAP_REPEAT) {
+    int i0 = tf_imod(i, n);
+    return ivec2(i0, i0 + 1 == n ? 0 : i0 + 1);
+  }
+  if (mode == TF_WRAP_CLAMP) return clamp(ivec2(i, i + 1), 0, n - 1);
+  return ivec2(tf_wrap(i, n, mode), tf_wrap(i + 1, n, mode));
 }
 
 /// Texel-space coordinate made safe for int conversion: NaN -> 0, clamped to +-2^24.
@@ -78,14 +94,12 @@ vec4 tf_bilinear(sampler2D t, vec2 uv, int level, int wrap) {
   vec2 base = floor(st);
   vec2 w = st - base; // alpha, beta
   ivec2 i0 = ivec2(base);
-  int x0 = tf_wrap(i0.x, size.x, wrap);
-  int x1 = tf_wrap(i0.x + 1, size.x, wrap);
-  int y0 = tf_wrap(i0.y, size.y, wrap);
-  int y1 = tf_wrap(i0.y + 1, size.y, wrap);
-  vec4 t00 = texelFetch(t, ivec2(x0, y0), level);
-  vec4 t10 = texelFetch(t, ivec2(x1, y0), level);
-  vec4 t01 = texelFetch(t, ivec2(x0, y1), level);
-  vec4 t11 = texelFetch(t, ivec2(x1, y1), level);
+  ivec2 x = tf_wrap_pair(i0.x, size.x, wrap);
+  ivec2 y = tf_wrap_pair(i0.y, size.y, wrap);
+  vec4 t00 = texelFetch(t, ivec2(x.x, y.x), level);
+  vec4 t10 = texelFetch(t, ivec2(x.y, y.x), level);
+  vec4 t01 = texelFetch(t, ivec2(x.x, y.y), level);
+  vec4 t11 = texelFetch(t, ivec2(x.y, y.y), level);
   // Lerp twice horizontally, once vertically.
   vec4 top = mix(t00, t10, w.x);
   vec4 bottom = mix(t01, t11, w.x);

@@ -13,6 +13,7 @@
 // use: vec4 tf_trilinear_lod(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy)    // 1 textureLod
 // use: vec4 tf_trilinear_lod_lambda(sampler2D t, vec2 uv, float lambda)
 // use: vec4 tf_trilinear_lod2(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy)   // 2 textureLod
+// use: vec4 tf_trilinear_grad_lambda(sampler2D t, vec2 uv, float lambda)         // 1 textureGrad
 // use: vec4 tf_trilinear_lod2_lambda(sampler2D t, vec2 uv, float lambda)
 // use: int  tf_mip_level_nearest(float lambda, int level_count)
 //
@@ -29,6 +30,12 @@
 //     lerp(bilinear(d0), bilinear(d0 + 1), f).
 //   trilinear-lod: textureLod(t, uv, D): the sampler blends the two levels itself (with its own
 //     mip-fraction precision: at least mipmapPrecisionBits, 4 on lavapipe's advertised limits).
+//   trilinear-grad: textureGrad(t, uv, (2^D / w, 0), (0, 2^D / h)): the manual D handed to the
+//     sampler as an axis-aligned isotropic footprint of 2^D texels. For such a footprint every
+//     rho the spec allows (from the largest component up to sqrt(2) times their sum, "Scale
+//     Factor Operation") is 2^D, so any conformant sampler selects LOD D (within its log2
+//     precision). Some implementations run explicit gradients faster than a per-pixel explicit
+//     LOD (lavapipe: see the README's benchmark), others slower: measure on yours.
 //   trilinear-lod2: lerp(textureLod(t, uv, d0), textureLod(t, uv, d0 + 1), f): two taps at integer
 //     levels, so the blend weight is the exact fraction f whatever the sampler's precision.
 //
@@ -109,6 +116,13 @@ vec4 tf_trilinear(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
 /// bilinear taps and the level blend, and applies its wrap mode. 1 sample instruction.
 vec4 tf_trilinear_lod_lambda(sampler2D t, vec2 uv, float lambda) {
   return textureLod(t, uv, lambda);
+}
+
+/// The fast path through textureGrad: the sampler filters at LOD lambda, given as an isotropic
+/// axis-aligned footprint of 2^lambda texels (see the header). Use with anisotropy off.
+vec4 tf_trilinear_grad_lambda(sampler2D t, vec2 uv, float lambda) {
+  vec2 footprint = exp2(clamp(lambda, -32.0, 32.0)) / vec2(textureSize(t, 0));
+  return textureGrad(t, uv, vec2(footprint.x, 0.0), vec2(0.0, footprint.y));
 }
 
 /// The fast path with D = tf_lod(duv_dx, duv_dy, level-0 size).
