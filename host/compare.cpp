@@ -33,12 +33,12 @@ struct FilterResult {
   double texelsPerPixel = -1.0; // mean over covered pixels; -1 where the filter does not count
 };
 
-/// Mean texels read over the pixels the scene covers (stats.y carries a LOD there).
+/// Mean texels read over the pixels the scene covers (the stats target is cleared to x = -1).
 static double meanTexels(const ImageF& stats) {
   double sum = 0.0;
   size_t covered = 0;
   for (const glm::vec4& s : stats.pixels)
-    if (s.y > -999.0f) { sum += s.x; covered++; }
+    if (s.x >= 0.0f) { sum += s.x; covered++; }
   return covered ? sum / double(covered) : 0.0;
 }
 

@@ -331,7 +331,7 @@ static void recordFrame(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipel
     colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   }
   colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};         // background: black
-  colors[1].clearValue.color = {{0.0f, -1000.0f, 0.0f, 0.0f}};     // no texels, no LOD
+  colors[1].clearValue.color = {{-1.0f, -1000.0f, 0.0f, 0.0f}}; // not covered: no texels, no LOD
   VkRenderingAttachmentInfo depth = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = r.depth.view;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -499,7 +499,7 @@ bool recordFilterDraw(Renderer& r, VkCommandBuffer cmd, const FilterInfo& filter
     colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   }
   colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};     // as recordFrame
-  colors[1].clearValue.color = {{0.0f, -1000.0f, 0.0f, 0.0f}};
+  colors[1].clearValue.color = {{-1.0f, -1000.0f, 0.0f, 0.0f}}; // not covered: no texels, no LOD
   VkRenderingAttachmentInfo depth = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = r.depth.view;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;

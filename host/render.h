@@ -23,7 +23,7 @@ struct RenderSettings {
 
 struct RenderOutput {
   ImageF color;             // linear RGBA read back from the RGBA32F target
-  ImageF stats;             // x: texels read per pixel, y: LOD D (kNoLod where none)
+  ImageF stats;             // x: texels read per pixel (-1: no geometry), y: LOD D (kNoLod where none)
   double gpuMs = -1.0;      // median draw time, -1 when not measured
 };
 
