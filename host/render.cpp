@@ -530,7 +530,7 @@ void replaceShader(Renderer& r, const std::string& name, const std::vector<uint3
   VkDevice device = r.device->device;
   VK_CHECK(vkDeviceWaitIdle(device));
   for (auto it = r.pipelines.begin(); it != r.pipelines.end();) {
-    const FilterInfo* filter = findFilter(it->first);
+    const FilterInfo* filter = findFilter(it->first.substr(0, it->first.find('#'))); // key: name#options
     bool uses = name == "scene.vert" || (filter && name == familyShader(filter->family));
     if (uses) {
       vkDestroyPipeline(device, it->second, nullptr);

@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  glslang-tools glslc
+  glslang-tools glslc glslang-dev
   libglfw3-dev xvfb xauth
   libglm-dev
   libopenimageio-dev openimageio-tools fonts-dejavu-core
