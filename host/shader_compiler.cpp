@@ -87,7 +87,9 @@ static std::string rewriteLog(const std::string& log) {
       // "<file>:<line>: msg" — the file may itself contain ':' only in odd paths; split at ": ".
       size_t sep = rest.find(": ");
       if (sep != std::string::npos && rest.find(':') < sep) {
-        out += rest.substr(0, sep) + ": " + kind[1] + ": " + rest.substr(sep + 2) + "\n";
+        std::string message = rest.substr(sep + 2);
+        if (message.compare(0, 6, "'' :  ") == 0) message = message.substr(6); // no token to name
+        out += rest.substr(0, sep) + ": " + kind[1] + ": " + message + "\n";
       } else if (rest.find("compilation terminated") == std::string::npos &&
                  rest.find("compilation errors") == std::string::npos) {
         out += std::string(kind[1]) + ": " + rest + "\n";

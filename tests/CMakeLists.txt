@@ -17,3 +17,4 @@ gtest_discover_tests(texfilter_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 include(${CMAKE_CURRENT_SOURCE_DIR}/snippets/snippets.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake OPTIONAL)
