@@ -1,0 +1,8 @@
+# consumer.cmake — test "consumer_package" (label "unit": no GPU): installs this build to a
+# temporary prefix and builds tests/consumer/ against it with find_package(texfilter)
+# (consumer_test.cmake). Included by tests/CMakeLists.txt.
+add_test(NAME consumer_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_LIST_DIR}
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/consumer -DGENERATOR=${CMAKE_GENERATOR}
+          -P ${CMAKE_CURRENT_LIST_DIR}/consumer_test.cmake)
+set_tests_properties(consumer_package PROPERTIES LABELS "unit;package" TIMEOUT 300)
