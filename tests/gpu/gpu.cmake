@@ -1,0 +1,36 @@
+# tests/gpu: GPU tests (label "gpu"; the spec-bounds test also "bounds", the rerun test also
+# "determinism"). One GoogleTest executable with one Vulkan device per process; CTest runs it once
+# per group of tests (a gtest filter), so that -j2 runs groups in parallel while each process
+# creates its device once. Included by tests/CMakeLists.txt.
+
+# Shared with the image-diff runner (tests/render): exact per-pixel uv, spec bounds, helpers.
+add_library(texfilter_testkit STATIC ${CMAKE_CURRENT_LIST_DIR}/testkit.cpp)
+target_include_directories(texfilter_testkit PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+target_link_libraries(texfilter_testkit PUBLIC texfilter_core)
+
+add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp)
+target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
+target_compile_definitions(texfilter_gpu_tests PRIVATE
+  TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TEXFILTER_TEST_OUT_DIR="${CMAKE_BINARY_DIR}/tests/gpu"
+  TEXFILTER_EXE="$<TARGET_FILE:texfilter>")
+add_dependencies(texfilter_gpu_tests texfilter)
+
+# name | gtest filter | labels
+set(texfilter_gpu_groups
+  "gpu.hw-scenes|Gpu.HardwareFiltersRenderEveryScene|gpu"
+  "gpu.all-scenes|Gpu.AllFiltersRenderEveryScene|gpu"
+  "gpu.probes|Gpu.HwNearestMagnifyTexelCentres:Gpu.ProbeD2ShowsLevel2|gpu,probe"
+  "gpu.degenerate|Gpu.DegenerateDerivativesStayFinite|gpu"
+  "gpu.determinism|Gpu.RendersAreBitIdentical|gpu,determinism"
+  "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
+  "gpu.cli|Cli.*|gpu,cli")
+foreach(group ${texfilter_gpu_groups})
+  string(REPLACE "|" ";" parts "${group}")
+  list(GET parts 0 name)
+  list(GET parts 1 filter)
+  list(GET parts 2 labels)
+  add_test(NAME ${name} COMMAND texfilter_gpu_tests --gtest_filter=${filter})
+  string(REPLACE "," ";" labels "${labels}")
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 240)
+endforeach()

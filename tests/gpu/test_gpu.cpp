@@ -1,0 +1,479 @@
+// test_gpu.cpp — GPU tests (lavapipe, validation honoured): every filter on every scene without a
+// validation message or a NaN/Inf pixel, known answers (texel centres, probe-d2), degenerate
+// derivatives, bit-identical reruns, the spec's LOD/colour bounds for trilinear, and the CLI's
+// exit codes. One Vulkan device per process (GpuEnvironment); any validation message during a
+// test fails that test.
+#include "device.h"
+#include "filters.h"
+#include "image_io.h"
+#include "render.h"
+#include "scene.h"
+#include "testkit.h"
+#include "textures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+#ifndef TEXFILTER_SOURCE_DIR
+#error TEXFILTER_SOURCE_DIR must name the source tree
+#endif
+
+namespace {
+
+Device* gDevice = nullptr;
+std::string gDeviceError;
+
+class GpuEnvironment : public ::testing::Environment {
+public:
+  void SetUp() override {
+    static Device device;
+    DeviceOptions options;
+    if (const char* name = std::getenv("TEXFILTER_DEVICE")) options.deviceName = name;
+    if (createDevice(device, options, gDeviceError)) gDevice = &device;
+    else destroyDevice(device);
+  }
+  void TearDown() override {
+    if (gDevice) destroyDevice(*gDevice);
+    gDevice = nullptr;
+  }
+};
+
+// Fails the test on any validation message it caused.
+class Gpu : public ::testing::Test {
+protected:
+  int messagesBefore = 0;
+  void SetUp() override {
+    if (!gDevice) {
+      GTEST_SKIP() << "no usable Vulkan device: " << gDeviceError;
+    }
+    messagesBefore = gDevice->validationMessages;
+  }
+  void TearDown() override {
+    if (gDevice) {
+      EXPECT_EQ(gDevice->validationMessages - messagesBefore, 0) << "validation messages during the test";
+    }
+  }
+};
+
+std::string sourcePath(const std::string& relative) { return std::string(TEXFILTER_SOURCE_DIR) + "/" + relative; }
+
+std::string outPath(const std::string& name) {
+  fs::path dir = fs::path(TEXFILTER_TEST_OUT_DIR);
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+Scene loadOrDie(const std::string& path) {
+  Scene scene;
+  std::string error;
+  EXPECT_TRUE(loadScene(scene, path, error)) << error;
+  return scene;
+}
+
+std::vector<std::string> shippedScenes() {
+  std::vector<std::string> scenes;
+  for (const auto& entry : fs::directory_iterator(sourcePath("scenes")))
+    if (entry.path().extension() == ".toml") scenes.push_back(entry.path().string());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+struct Render {
+  Renderer renderer;
+  bool ok = false;
+  Render(const Scene& scene, int w, int h) {
+    std::string error;
+    ok = createRenderer(renderer, *gDevice, scene, w, h, error);
+    EXPECT_TRUE(ok) << scene.path << ": " << error;
+  }
+  ~Render() { destroyRenderer(renderer); }
+  RenderOutput run(const std::string& filter, RenderSettings settings = {}) {
+    RenderOutput out;
+    std::string error;
+    const FilterInfo* info = findFilter(filter);
+    EXPECT_NE(info, nullptr) << filter;
+    if (info && ok) {
+      EXPECT_TRUE(renderFilter(renderer, *info, settings, out, error)) << filter << ": " << error;
+    }
+    return out;
+  }
+};
+
+size_t nonFiniteStats(const ImageF& stats) {
+  size_t n = 0;
+  for (const glm::vec4& s : stats.pixels) n += !(std::isfinite(s.x) && std::isfinite(s.y));
+  return n;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Every hw-* filter renders every shipped scene: no validation message, no NaN/Inf.
+TEST_F(Gpu, HardwareFiltersRenderEveryScene) {
+  for (const std::string& path : shippedScenes()) {
+    Scene scene = loadOrDie(path);
+    Render r(scene, 128, 72);
+    for (const FilterInfo& f : allFilters()) {
+      if (f.family != FilterFamily::Hardware) continue;
+      RenderOutput out = r.run(f.name);
+      EXPECT_EQ(out.color.width * out.color.height, 128 * 72) << path << " " << f.name;
+      EXPECT_EQ(countNonFinite(out.color), 0u) << path << " " << f.name;
+    }
+  }
+}
+
+// Every other filter too (manual, supersample, debug views), as they land.
+TEST_F(Gpu, AllFiltersRenderEveryScene) {
+  for (const std::string& path : shippedScenes()) {
+    Scene scene = loadOrDie(path);
+    Render r(scene, 96, 54);
+    for (const FilterInfo& f : allFilters()) {
+      if (f.family == FilterFamily::Hardware) continue;
+      RenderSettings s;
+      s.spp = 2;
+      RenderOutput out = r.run(f.name, s);
+      EXPECT_EQ(countNonFinite(out.color), 0u) << path << " " << f.name;
+      EXPECT_EQ(nonFiniteStats(out.stats), 0u) << path << " " << f.name;
+    }
+  }
+}
+
+// hw-nearest on magnify reproduces the texel colours exactly: at the pixels whose centres are
+// texel centres (144 x 81: 9 x 9 pixels per texel, texel (i, j)'s centre is pixel (9i+4, 9j+4)),
+// and at every pixel at least 0.01 texel away from a texel edge.
+TEST_F(Gpu, HwNearestMagnifyTexelCentres) {
+  Scene scene = loadOrDie(sourcePath("scenes/magnify.toml"));
+  const int w = 144, h = 81;
+  TextureData texture;
+  std::string error;
+  ASSERT_TRUE(buildSceneTexture(texture, scene.texture, error)) << error;
+  std::vector<ImageF> levels = quantizedLevels(texture);
+  std::vector<PixelGeometry> geometry = scenePixelGeometry(scene, w, h);
+  Render r(scene, w, h);
+  for (const char* filter : {"hw-nearest", "hw-bilinear", "nearest", "bilinear"}) {
+    RenderOutput out = r.run(filter);
+    ASSERT_EQ(out.color.width, w);
+    // "Exactly": the 8-bit code of the texel comes back (lavapipe decodes sRGB through its own
+    // approximation, e.g. code 64 -> 0.051514 against the curve's 0.051269).
+    auto code = [](float linear) { return int(std::lround(linearToSrgb(linear) * 255.0f)); };
+    auto sameCode = [&](glm::vec3 a, glm::vec4 b) {
+      return code(a.r) == code(b.r) && code(a.g) == code(b.g) && code(a.b) == code(b.b);
+    };
+    int centres = 0, inside = 0, badCentres = 0, badInside = 0;
+    float decodeError = 0.0f;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const PixelGeometry& g = geometry[size_t(y) * w + x];
+        ASSERT_TRUE(g.hit) << x << "," << y;
+        glm::dvec2 st = g.uv * glm::dvec2(levels[0].width, levels[0].height);
+        glm::dvec2 f = st - glm::floor(st);
+        glm::vec4 texel = levels[0].at(int(st.x), int(st.y));
+        glm::vec3 got = glm::vec3(out.color.at(x, y));
+        bool centre = std::abs(f.x - 0.5) < 1e-6 && std::abs(f.y - 0.5) < 1e-6;
+        if (centre) {
+          ++centres;
+          badCentres += !sameCode(got, texel);
+          glm::vec3 d = glm::abs(got - glm::vec3(texel));
+          decodeError = std::max({decodeError, d.r, d.g, d.b});
+        }
+        bool nearest = std::string(filter).find("nearest") != std::string::npos;
+        if (nearest && std::min({f.x, 1 - f.x, f.y, 1 - f.y}) >= 0.01) {
+          ++inside;
+          badInside += !sameCode(got, texel);
+        }
+      }
+    std::printf("[magnify] %-12s %d texel-centre pixels, %d wrong; %d inner pixels, %d wrong; max |linear - CPU decode| %.6f\n",
+                filter, centres, badCentres, inside, badInside, decodeError);
+    EXPECT_LE(decodeError, 1e-3f) << filter;
+    EXPECT_EQ(centres, 16 * 9) << filter;
+    EXPECT_EQ(badCentres, 0) << filter << ": texel-centre pixels not exactly the texel colour";
+    EXPECT_EQ(badInside, 0) << filter << ": of " << inside << " pixels inside texels";
+  }
+}
+
+// probe-d2 (4 texels per pixel in x and y, miplevels texture): hw-mip-nearest shows level 2's
+// colour on every pixel; the manual filters report D = 2 (stats.y) and show level 2 too.
+TEST_F(Gpu, ProbeD2ShowsLevel2) {
+  Scene scene = loadOrDie(sourcePath("scenes/probe-d2.toml"));
+  TextureData texture;
+  std::string error;
+  ASSERT_TRUE(buildSceneTexture(texture, scene.texture, error)) << error;
+  glm::vec3 level2 = glm::vec3(quantizeTexel(miplevelColor(2), texture.format));
+  Render r(scene, scene.width, scene.height);
+  struct Expect { const char* filter; bool lod; };
+  for (Expect e : {Expect{"hw-mip-nearest", false}, Expect{"hw-trilinear", false}, Expect{"mip-nearest", true},
+                   Expect{"trilinear", true}, Expect{"trilinear-lod", true}}) {
+    if (!findFilter(e.filter)) continue;
+    RenderOutput out = r.run(e.filter);
+    int wrongColor = 0, wrongLod = 0;
+    float worst = 0.0f, worstLod = 0.0f;
+    for (size_t i = 0; i < out.color.pixels.size(); ++i) {
+      glm::vec3 d = glm::abs(glm::vec3(out.color.pixels[i]) - level2);
+      float err = std::max({d.r, d.g, d.b});
+      worst = std::max(worst, err);
+      wrongColor += err > 1e-5f;
+      if (e.lod) {
+        float dl = std::abs(out.stats.pixels[i].y - 2.0f);
+        worstLod = std::max(worstLod, dl);
+        wrongLod += dl > 1e-4f;
+      }
+    }
+    EXPECT_EQ(wrongColor, 0) << e.filter << ": pixels not level 2's colour (max error " << worst << ")";
+    EXPECT_EQ(wrongLod, 0) << e.filter << ": pixels with D != 2 (max |D - 2| " << worstLod << ")";
+  }
+}
+
+// Zero, huge and NaN-prone derivatives (zero uv change, zero-area slivers, huge repeats, the plane
+// exactly edge-on, the horizon) give no NaN/Inf pixel for any filter.
+TEST_F(Gpu, DegenerateDerivativesStayFinite) {
+  std::vector<std::string> scenes;
+  for (const auto& entry : fs::directory_iterator(sourcePath("tests/gpu/scenes"))) scenes.push_back(entry.path().string());
+  scenes.push_back(sourcePath("scenes/plane.toml")); // the horizon of the shipped plane
+  std::sort(scenes.begin(), scenes.end());
+  for (const std::string& path : scenes) {
+    Scene scene = loadOrDie(path);
+    Render r(scene, 96, 96);
+    for (const FilterInfo& f : allFilters()) {
+      RenderSettings s;
+      s.spp = 2;
+      for (int derivs : {0, 1}) {
+        if (derivs && !f.manual) continue;
+        s.derivMode = derivs;
+        RenderOutput out = r.run(f.name, s);
+        size_t bad = countNonFinite(out.color), badStats = nonFiniteStats(out.stats);
+        EXPECT_EQ(bad, 0u) << fs::path(path).filename() << " " << f.name << (derivs ? " coarse" : "") << ": NaN/Inf pixels";
+        EXPECT_EQ(badStats, 0u) << fs::path(path).filename() << " " << f.name << ": NaN/Inf stats";
+      }
+    }
+  }
+}
+
+// Two renders of the same case give bit-identical images (colour and stats), from two renderers.
+TEST_F(Gpu, RendersAreBitIdentical) {
+  struct Case { const char* scene; const char* filter; int spp; };
+  for (Case c : {Case{"scenes/plane.toml", "hw-trilinear", 0}, Case{"scenes/tunnel.toml", "hw-aniso16", 0},
+                 Case{"scenes/plane.toml", "trilinear", 0}, Case{"scenes/rotated-plane.toml", "ewa", 0},
+                 Case{"scenes/plane.toml", "supersample", 4}}) {
+    Scene scene = loadOrDie(sourcePath(c.scene));
+    RenderSettings s;
+    if (c.spp) s.spp = c.spp;
+    RenderOutput a, b;
+    {
+      Render r(scene, 128, 72);
+      a = r.run(c.filter, s);
+    }
+    {
+      Render r(scene, 128, 72);
+      b = r.run(c.filter, s);
+    }
+    ASSERT_EQ(a.color.pixels.size(), b.color.pixels.size());
+    ASSERT_FALSE(a.color.pixels.empty());
+    size_t differ = 0;
+    for (size_t i = 0; i < a.color.pixels.size(); ++i)
+      differ += std::memcmp(&a.color.pixels[i], &b.color.pixels[i], sizeof(glm::vec4)) != 0 ||
+                std::memcmp(&a.stats.pixels[i], &b.stats.pixels[i], sizeof(glm::vec4)) != 0;
+    EXPECT_EQ(differ, 0u) << c.scene << " " << c.filter << ": pixels differ between two identical renders";
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Spec bounds (after VK-GL-CTS tcuTexLookupVerifier): per pixel, from the exact uv Jacobian of the
+// scene, the LOD range the spec allows (specLodBounds, lodBits 6, also at the 4 neighbours since
+// derivatives come from 2x2 quads), then the colour range of trilinear over that LOD range
+// (uvwBits 7) from the uploaded texels; hw-trilinear and the manual trilinear must lie within it
+// up to kColorEps. Failing pixels are written as a mask (white) over the image (dimmed).
+namespace {
+
+constexpr int kLodBits = 6;
+constexpr int kUvwBits = 7;
+constexpr float kColorEps = 1.0f / 255.0f; // 8-bit texels and fixed-point filtering
+
+struct BoundsResult {
+  size_t covered = 0, failing = 0;
+  double worst = 0.0;
+};
+
+BoundsResult checkBounds(const Scene& scene, const TextureData& texture, const std::vector<ImageF>& levels,
+                         const std::vector<PixelGeometry>& geometry, const ImageF& color, const ImageF& stats, int mipmapPrecisionBits,
+                         const std::string& maskPath) {
+  BoundsResult result;
+  const int w = color.width, h = color.height;
+  glm::dvec2 size(levels[0].width, levels[0].height);
+  ImageF mask = color;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const PixelGeometry& g = geometry[size_t(y) * w + x];
+      glm::vec4& m = mask.at(x, y);
+      m = glm::vec4(glm::vec3(m) * 0.3f, 1.0f);
+      if (!g.hit) continue;
+      glm::dvec2 lod = specLodBounds(g.duvDx, g.duvDy, size, kLodBits);
+      bool allNeighbours = true;
+      for (glm::ivec2 o : {glm::ivec2(-1, 0), glm::ivec2(1, 0), glm::ivec2(0, -1), glm::ivec2(0, 1)}) {
+        int nx = x + o.x, ny = y + o.y;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        const PixelGeometry& n = geometry[size_t(ny) * w + nx];
+        if (!n.hit) { allNeighbours = false; continue; }
+        glm::dvec2 l = specLodBounds(n.duvDx, n.duvDy, size, kLodBits);
+        lod = glm::dvec2(std::min(lod.x, l.x), std::max(lod.y, l.y));
+      }
+      if (!allNeighbours) continue; // at a silhouette the quad's derivatives cross the edge
+      // mipmapPrecisionBits: the blend fraction may be snapped to 2^-bits (0: not allowed).
+      double snap = mipmapPrecisionBits > 0 ? std::ldexp(1.0, -mipmapPrecisionBits) : 0.0;
+      glm::vec4 lo, hi;
+      trilinearColorRange(levels, g.uv, lod.x - snap, lod.y + snap, texture.wrap, kUvwBits, lo, hi);
+      glm::vec4 c = color.at(x, y);
+      double err = 0.0;
+      for (int k = 0; k < 3; ++k) err = std::max({err, double(lo[k] - kColorEps - c[k]), double(c[k] - hi[k] - kColorEps)});
+      ++result.covered;
+      if (err > 0.0 || !std::isfinite(c.r + c.g + c.b)) {
+        if (++result.failing <= 3)
+          std::printf("[bounds]   pixel (%d, %d): uv (%.6f, %.6f), allowed LOD [%.4f, %.4f], its D %.4f, "
+                      "rgb (%.4f %.4f %.4f) outside [%.4f %.4f %.4f] .. [%.4f %.4f %.4f]\n",
+                      x, y, g.uv.x, g.uv.y, lod.x, lod.y, stats.at(x, y).y, c.r, c.g, c.b, lo.r, lo.g, lo.b, hi.r, hi.g, hi.b);
+        result.worst = std::max(result.worst, err);
+        m = glm::vec4(1.0f);
+      }
+    }
+  std::string error;
+  EXPECT_TRUE(writeImage(mask, maskPath, error)) << error;
+  (void)scene;
+  return result;
+}
+
+} // namespace
+
+TEST_F(Gpu, TrilinearWithinSpecBounds) {
+  struct Run { const char* filter; int derivs; int precisionBits; };
+  const int w = 160, h = 90;
+  for (const char* sceneName : {"plane", "rotated-plane"}) {
+    Scene scene = loadOrDie(sourcePath(std::string("scenes/") + sceneName + ".toml"));
+    TextureData texture;
+    std::string error;
+    ASSERT_TRUE(buildSceneTexture(texture, scene.texture, error)) << error;
+    std::vector<ImageF> levels = quantizedLevels(texture);
+    std::vector<PixelGeometry> geometry = scenePixelGeometry(scene, w, h);
+    Render r(scene, w, h);
+    int deviceBits = int(gDevice->properties.limits.mipmapPrecisionBits);
+    for (Run run : {Run{"hw-trilinear", 0, 0}, Run{"hw-trilinear", 0, deviceBits}, Run{"trilinear", 0, 0},
+                    Run{"trilinear", 1, 0}}) {
+      if (!findFilter(run.filter)) continue;
+      RenderSettings s;
+      s.derivMode = run.derivs;
+      RenderOutput out = r.run(run.filter, s);
+      std::string tag = std::string(sceneName) + "-" + run.filter + (run.derivs ? "-coarse" : "") +
+                        (run.precisionBits ? "-mipbits" + std::to_string(run.precisionBits) : "");
+      std::string mask = outPath("bounds-" + tag + ".png");
+      BoundsResult b = checkBounds(scene, texture, levels, geometry, out.color, out.stats, run.precisionBits, mask);
+      std::printf("[bounds] %-40s %zu of %zu pixels outside the spec's colour range (worst by %.5f); mask %s\n",
+                  tag.c_str(), b.failing, b.covered, b.worst, mask.c_str());
+      EXPECT_GT(b.covered, size_t(w * h / 3)) << tag;
+      EXPECT_EQ(b.failing, 0u) << tag << ": pixels outside the spec bounds (mask " << mask << ")";
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command line's exit codes and error messages (runs the texfilter executable).
+namespace {
+
+struct Command {
+  int code = -1;
+  std::string output; // stdout + stderr
+};
+
+Command runCli(const std::string& args) {
+  std::string log = outPath("cli-output.txt");
+  std::string cmd = std::string("'") + TEXFILTER_EXE + "' " + args + " > '" + log + "' 2>&1";
+  int status = std::system(cmd.c_str());
+  Command c;
+  c.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  c.output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return c;
+}
+
+bool folderHasFiles(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return false;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator(); ++it)
+    if (it->is_regular_file()) return true;
+  return false;
+}
+
+} // namespace
+
+TEST(Cli, BrokenSceneGivesExit2WithFileLine) {
+  std::string path = outPath("broken.toml");
+  std::ofstream(path) << "name = \"broken\"\n\n[camera]\nfov_y_deg = 60.0\nzoom = 2.0\n";
+  Command c = runCli("render --scene '" + path + "' --filter hw-trilinear --out '" + outPath("broken.png") + "'");
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_NE(c.output.find(path + ":5:"), std::string::npos) << c.output;
+  EXPECT_FALSE(fs::exists(outPath("broken.png")));
+}
+
+TEST(Cli, UnknownFilterGivesExit2) {
+  Command c = runCli("render --scene '" + sourcePath("scenes/plane.toml") + "' --filter no-such-filter --out '" +
+                     outPath("unknown.png") + "'");
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_NE(c.output.find("no-such-filter"), std::string::npos) << c.output;
+  EXPECT_FALSE(fs::exists(outPath("unknown.png")));
+}
+
+TEST(Cli, BadOutExtensionGivesExit2AndNoFile) {
+  fs::path dir = outPath("badext");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Command c = runCli("render --scene '" + sourcePath("scenes/magnify.toml") + "' --filter hw-nearest --width 32 --height 18 --out '" +
+                     (dir / "image.jpg").string() + "'");
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_FALSE(folderHasFiles(dir)) << "files left in " << dir;
+}
+
+TEST(Cli, RenderIntoMissingFolderGivesExit2AndNoFile) {
+  fs::path dir = outPath("nodir");
+  fs::remove_all(dir);
+  Command c = runCli("render --scene '" + sourcePath("scenes/magnify.toml") + "' --filter hw-nearest --width 32 --height 18 --out '" +
+                     (dir / "sub" / "image.png").string() + "'");
+  EXPECT_NE(c.code, 0) << c.output;
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_FALSE(folderHasFiles(dir));
+}
+
+TEST(Cli, CompareIntoInvalidOutGivesExit2AndNothingHalfWritten) {
+  // --out names a regular file: the folder cannot be created.
+  std::string file = outPath("not-a-folder");
+  std::ofstream(file) << "x";
+  Command c = runCli("compare --scene '" + sourcePath("scenes/magnify.toml") + "' --width 32 --height 18 --spp 2 --filters hw-nearest --out '" + file + "'");
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_TRUE(fs::is_regular_file(file));
+  // --out inside a read-only folder (skipped as root, who may write anywhere).
+  fs::path ro = outPath("readonly");
+  fs::remove_all(ro);
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  std::ofstream probe(ro / "probe");
+  bool writable = bool(probe);
+  probe.close();
+  if (!writable) {
+    Command d = runCli("compare --scene '" + sourcePath("scenes/magnify.toml") + "' --width 32 --height 18 --spp 2 --filters hw-nearest --out '" + (ro / "out").string() + "'");
+    EXPECT_EQ(d.code, 2) << d.output;
+    EXPECT_FALSE(folderHasFiles(ro));
+  }
+  fs::permissions(ro, fs::perms::owner_all);
+  fs::remove_all(ro);
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ::testing::AddGlobalTestEnvironment(new GpuEnvironment);
+  return RUN_ALL_TESTS();
+}
