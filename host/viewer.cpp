@@ -609,7 +609,7 @@ static void updateTitle(GLFWwindow* window, const Scene& scene, const ViewState&
     else std::snprintf(timing, sizeof(timing), " - %.2f ms", msLeft);
   }
   char cursor[96] = "";
-  if (probe && s.cursorX >= 0) {
+  if (probe && s.cursorX >= 0 && probe[0] >= 0.0f) { // stats x < 0: no geometry under the cursor
     if (probe[1] > -999.0f) std::snprintf(cursor, sizeof(cursor), " - D %.2f, %.0f texels", probe[1], probe[0]);
     else std::snprintf(cursor, sizeof(cursor), " - %.0f texels", probe[0]);
   }

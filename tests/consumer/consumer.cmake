@@ -6,3 +6,11 @@ add_test(NAME consumer_package
           -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/consumer -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_LIST_DIR}/consumer_test.cmake)
 set_tests_properties(consumer_package PROPERTIES LABELS "unit;package" TIMEOUT 300)
+
+# The examples of docs/snippets.md are the files the test above compiles (check_docs.cmake).
+if(EXISTS ${CMAKE_SOURCE_DIR}/docs/snippets.md)
+  add_test(NAME consumer_docs
+    COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_SOURCE_DIR}/docs/snippets.md -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_LIST_DIR}/check_docs.cmake)
+  set_tests_properties(consumer_docs PROPERTIES LABELS "unit;package")
+endif()
