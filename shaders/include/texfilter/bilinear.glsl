@@ -3,6 +3,7 @@
 //
 // use: int  tf_wrap(int i, int n, int mode)                             // mode: TF_WRAP_*
 // use: ivec2 tf_wrap_pair(int i, int n, int mode)                       // (wrap(i), wrap(i + 1))
+// use: int  tf_wrap_next(int wrapped, int next, int n, int mode)         // row scans: no modulo
 // use: vec4 tf_nearest(sampler2D t, vec2 uv, int level [, int wrap])     // 1 texel
 // use: vec4 tf_bilinear(sampler2D t, vec2 uv, int level [, int wrap])    // 4 texels
 //
@@ -66,6 +67,13 @@ ivec2 tf_wrap_pair(int i, int n, int mode) {
   }
   if (mode == TF_WRAP_CLAMP) return clamp(ivec2(i, i + 1), 0, n - 1);
   return ivec2(tf_wrap(i, n, mode), tf_wrap(i + 1, n, mode));
+}
+
+/// Steps a scan along a row: given wrapped = tf_wrap(next - 1, n, mode), returns
+/// tf_wrap(next, n, mode) without a modulo for repeat (what a loop over a footprint needs).
+int tf_wrap_next(int wrapped, int next, int n, int mode) {
+  if (mode == TF_WRAP_REPEAT) return wrapped + 1 == n ? 0 : wrapped + 1;
+  return tf_wrap(next, n, mode);
 }
 
 /// Texel-space coordinate made safe for int conversion: NaN -> 0, clamped to +-2^24.

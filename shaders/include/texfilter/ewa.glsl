@@ -26,6 +26,13 @@
 //
 // Options (#define before the #include):
 //   TF_EWA_ALPHA      Gaussian falloff alpha, weight = exp(-alpha r^2)            (default 2.0)
+//   TF_EWA_RADIUS     screen-space radius, in pixels, of the circle whose image is the ellipse
+//                     (default 0.70). Heckbert's and pbrt's choice is 1.0, the unit circle:
+//                     with exp(-2 r^2) cut at r = 1 that prefilter has a per-axis variance of
+//                     0.172 R^2 px^2 (a 2D Gaussian of sigma R/2 truncated at 2 sigma:
+//                     sigma^2 (1 - 2 e^-2 / (1 - e^-2))), 0.172 px^2 for R = 1: twice the
+//                     1/12 px^2 of a one-pixel box, the pixel filter of the supersampled truth,
+//                     so the unit circle visibly overblurs. R = 0.70 matches the box's variance.
 //   TF_EWA_USE_TABLE  weights from a 33-entry table, linearly interpolated, instead of exp()
 //                     (off by default: exp is one or two instructions on a GPU; a table lookup
 //                     is an indexed load. Measure on your target.)
@@ -63,6 +70,9 @@
 
 #ifndef TF_EWA_ALPHA
 #define TF_EWA_ALPHA 2.0
+#endif
+#ifndef TF_EWA_RADIUS
+#define TF_EWA_RADIUS 0.70
 #endif
 #ifndef TF_EWA_MAX_TEXELS
 #define TF_EWA_MAX_TEXELS 512
@@ -207,12 +217,14 @@ vec4 tf_ewa_level(sampler2D t, vec2 uv, int level, vec4 conic, int wrap, int bud
     int ty = tf_wrap(y, size.y, wrap);
     float bv = b * V;
     float cv = cc * V * V;
+    int tx = tf_wrap(x0, size.x, wrap);
     for (int x = x0; x <= x1; ++x) {
       float U = float(x) - c.x;
       // Compute squared elliptical radius and its Gaussian weight
       float w = tf_ewa_weight((a * U + bv) * U + cv);
-      sum += w * texelFetch(t, ivec2(tf_wrap(x, size.x, wrap), ty), level);
+      sum += w * texelFetch(t, ivec2(tx, ty), level);
       wsum += w;
+      tx = tf_wrap_next(tx, x + 1, size.x, wrap);
     }
     read += max(x1 - x0 + 1, 0);
   }
@@ -230,8 +242,8 @@ vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso, int
   uv = tf_ewa_reduce_uv(uv, wrap);
   // Convert the derivatives to texels of level 0
   vec2 base = vec2(textureSize(t, 0));
-  vec2 jx = duv_dx * base;
-  vec2 jy = duv_dy * base;
+  vec2 jx = duv_dx * (base * float(TF_EWA_RADIUS)); // the image of the radius-R circle
+  vec2 jy = duv_dy * (base * float(TF_EWA_RADIUS));
   tf_ewa_sanitize(jx, jy);
 
   // Compute EWA ellipse axes

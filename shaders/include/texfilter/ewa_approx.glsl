@@ -17,7 +17,8 @@
 // Options (#define before the #include):
 //   TF_EWA_APPROX_MAX_PROBES  cap on N                                          (default 8)
 //   TF_EWA_APPROX_ALPHA       Gaussian falloff along the axis, exp(-alpha s^2)  (default 2.0)
-//   (and those of texfilter/ewa.glsl, whose axis helpers this file uses)
+//   (and those of texfilter/ewa.glsl, whose axis helpers this file uses: TF_EWA_RADIUS, the
+//   footprint's screen-space radius, scales the ellipse the probes are placed on)
 //
 // Formula: axes (major, minor) of the footprint's ellipse in texels (texfilter/ewa.glsl,
 // tf_ewa_axes: eigenvalues of J J^T), minor widened to major / max_aniso (eccentricity clamp);
@@ -51,8 +52,8 @@ vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_ani
   uv = clamp(mix(uv, vec2(0.0), isnan(uv)), vec2(-16384.0), vec2(16384.0));
   // Convert the derivatives to texels of level 0
   vec2 base = vec2(textureSize(t, 0));
-  vec2 jx = duv_dx * base;
-  vec2 jy = duv_dy * base;
+  vec2 jx = duv_dx * (base * float(TF_EWA_RADIUS)); // the footprint radius of texfilter/ewa.glsl
+  vec2 jy = duv_dy * (base * float(TF_EWA_RADIUS));
   tf_ewa_sanitize(jx, jy);
 
   // Compute EWA ellipse axes
