@@ -13,12 +13,10 @@ Standard library only.
 import argparse
 import json
 import math
-import os
 import sys
-import tempfile
 
-BEGIN = "<!-- results:begin -->"
-END = "<!-- results:end -->"
+from mdblock import replace_block
+
 DASH = "–"
 
 
@@ -75,27 +73,6 @@ def table(report):
     return "\n".join(rows) + "\n"
 
 
-def replace_block(path, block):
-    with open(path, encoding="utf-8") as fh:
-        text = fh.read()
-    begin = text.find(BEGIN)
-    end = text.find(END, begin + len(BEGIN)) if begin >= 0 else -1
-    if begin < 0 or end < 0:
-        raise ValueError(f"{path}: markers {BEGIN} ... {END} not found")
-    head = text[: begin + len(BEGIN)]
-    new = head + "\n" + block + text[end:]
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(new)
-        os.chmod(tmp, os.stat(path).st_mode & 0o777)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("report", help="report.json written by texfilter compare")
@@ -108,7 +85,7 @@ def main(argv):
             raise ValueError(f"{args.report}: not a JSON object")
         block = table(report)
         if args.replace:
-            replace_block(args.replace, block)
+            replace_block(args.replace, "results", block)
         else:
             sys.stdout.write(block)
     except (OSError, ValueError) as e:  # json.JSONDecodeError is a ValueError

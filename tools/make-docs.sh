@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Remakes the README's pictures (docs/*.png) and its generated tables (results, benchmark) from
+# fresh runs on this machine's default device (lavapipe). Look at every picture before committing.
+#   tools/make-docs.sh            everything
+#   tools/make-docs.sh --no-bench pictures and the results table only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/build.sh >/dev/null
+source tools/env.sh
+tf=build/texfilter
+work=out/docs
+mkdir -p "$work" docs
+
+# The main job: compare every filter on the default scene; its sheet and results table.
+$tf compare --scene scenes/plane.toml --out "$work/plane" --filters all,debug-lod,debug-aniso,debug-cost --quiet
+oiiotool "$work/plane/sheet.png" --fit 1000x0 -o docs/plane-sheet.png
+python3 tools/results-table.py "$work/plane/report.json" --replace README.md
+
+# D toward the horizon, and the anisotropy ratio.
+oiiotool "$work/plane/debug-lod.png" "$work/plane/debug-aniso.png" --mosaic 2x1 --fit 1000x0 -o docs/plane-debug.png
+
+# Why interpolation must be perspective-correct: the same quad, affine vs perspective-correct uv.
+$tf render --scene scenes/perspective.toml --filter trilinear --out "$work/perspective.png" --width 640 --height 360
+$tf render --scene scenes/perspective.toml --filter trilinear --out "$work/perspective-affine.png" --width 640 --height 360 --affine
+oiiotool "$work/perspective.png" "$work/perspective-affine.png" --mosaic 2x1 -o docs/perspective.png
+
+# Where the ripmap falls back to blur: diagonal anisotropy (rotated-plane), ripmap vs ewa.
+$tf compare --scene scenes/rotated-plane.toml --out "$work/rotated" --filters ripmap,ewa,hw-trilinear --width 640 --height 360 --quiet
+oiiotool "$work/rotated/ripmap.png" "$work/rotated/ewa.png" "$work/rotated/ripmap.err.png" "$work/rotated/ewa.err.png" \
+  --mosaic 2x2 --fit 1000x0 -o docs/rotated-ripmap.png
+python3 tools/results-table.py "$work/rotated/report.json" > "$work/rotated/table.md"
+python3 tools/mdblock.py README.md rotated < "$work/rotated/table.md"
+
+if [[ "${1:-}" != "--no-bench" ]]; then
+  $tf bench --scene scenes/plane.toml --aniso-sweep > "$work/bench.md"
+  python3 tools/mdblock.py README.md bench < "$work/bench.md"
+fi
+echo "make-docs: updated docs/*.png and README.md's generated blocks; look at them before committing" >&2
