@@ -79,15 +79,15 @@ ImageF contactSheet(const std::vector<SheetTile>& tiles, int columns, int tileWi
     const int th = heights[i];
     const int rowImageHeight = rowTop[i / columns + 1] - y0 - label - kGap;
 
-    // Resize in linear float, clamp the filter's negative lobes, paste (opaque).
+    // Resize in linear float, paste (opaque).
     const ImageF& img = *tiles[i].image;
     const OIIO::ImageBuf src = wrap(img);
     OIIO::ImageBuf scaled;
     if (img.width == tileWidth && img.height == th)
       scaled.copy(src);
     else
-      scaled = OIIO::ImageBufAlgo::resize(src, "", 0.0f, OIIO::ROI(0, tileWidth, 0, th, 0, 1, 0, 4));
-    scaled = OIIO::ImageBufAlgo::clamp(scaled, 0.0f, 1e30f);
+      // Box: an area average (fast, and it adds no ringing of its own to aliasing it shows).
+      scaled = OIIO::ImageBufAlgo::resize(src, "box", 0.0f, OIIO::ROI(0, tileWidth, 0, th, 0, 1, 0, 4));
     const float opaque = 1.0f;
     OIIO::ImageBufAlgo::fill(scaled, &opaque, OIIO::ROI(0, tileWidth, 0, th, 0, 1, 3, 4));
     OIIO::ImageBufAlgo::paste(buf, x0, y0, 0, 0, scaled);
