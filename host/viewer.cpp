@@ -650,6 +650,9 @@ int runView(ViewCommand& command, const std::string& deviceName) {
   }
 
   // The window system first: its instance extensions go into the Vulkan instance.
+  glfwSetErrorCallback([](int code, const char* description) {
+    std::fprintf(stderr, "texfilter: view: GLFW error 0x%x: %s\n", code, description);
+  });
   if (!glfwInit()) {
     std::fprintf(stderr, "texfilter: view: cannot initialise GLFW (no display? try xvfb-run)\n");
     return kExitFailure;
