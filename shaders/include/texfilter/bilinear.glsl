@@ -4,6 +4,7 @@
 // use: int  tf_wrap(int i, int n, int mode)                             // mode: TF_WRAP_*
 // use: ivec2 tf_wrap_pair(int i, int n, int mode)                       // (wrap(i), wrap(i + 1))
 // use: int  tf_wrap_next(int wrapped, int next, int n, int mode)         // row scans: no modulo
+// use: ivec2 tf_level_size(sampler2D t, int level)                      // max(1, size0 >> level)
 // use: vec4 tf_nearest(sampler2D t, vec2 uv, int level [, int wrap])     // 1 texel
 // use: vec4 tf_bilinear(sampler2D t, vec2 uv, int level [, int wrap])    // 4 texels
 //
@@ -76,6 +77,15 @@ int tf_wrap_next(int wrapped, int next, int n, int mode) {
   return tf_wrap(next, n, mode);
 }
 
+/// Size of mip level `level` of a 2D texture: max(1, size0 >> level) (spec "Image Mip Level
+/// Sizing"). Computed from level 0 rather than with textureSize(t, level): some implementations
+/// evaluate a size query once per 2x2 quad, which is wrong when neighbouring pixels use
+/// different levels (lavapipe 22.3 does: the manual filters then fetched wrong texels near
+/// integer D with per-pixel derivatives).
+ivec2 tf_level_size(sampler2D t, int level) {
+  return max(textureSize(t, 0) >> level, ivec2(1));
+}
+
 /// Texel-space coordinate made safe for int conversion: NaN -> 0, clamped to +-2^24.
 vec2 tf_texel_coord(vec2 st) {
   st = mix(st, vec2(0.0), isnan(st));
@@ -84,7 +94,7 @@ vec2 tf_texel_coord(vec2 st) {
 
 /// Nearest texel of `level` at uv: texel floor(uv * size), wrapped. Reads 1 texel.
 vec4 tf_nearest(sampler2D t, vec2 uv, int level, int wrap) {
-  ivec2 size = textureSize(t, level);
+  ivec2 size = tf_level_size(t, level);
   ivec2 i = ivec2(floor(tf_texel_coord(uv * vec2(size))));
   return texelFetch(t, ivec2(tf_wrap(i.x, size.x, wrap), tf_wrap(i.y, size.y, wrap)), level);
 }
@@ -96,7 +106,7 @@ vec4 tf_nearest(sampler2D t, vec2 uv, int level) {
 /// Bilinear reconstruction of `level` at uv from its 4 nearest texel centres (i + 0.5): lerp twice
 /// horizontally, once vertically. Reads 4 texels.
 vec4 tf_bilinear(sampler2D t, vec2 uv, int level, int wrap) {
-  ivec2 size = textureSize(t, level);
+  ivec2 size = tf_level_size(t, level);
   // Texel space with centres at integers: st = uv * size - 0.5.
   vec2 st = tf_texel_coord(uv * vec2(size) - 0.5);
   vec2 base = floor(st);

@@ -192,7 +192,7 @@ vec2 tf_ewa_reduce_uv(vec2 uv, int wrap) {
 // EWA over one level with the level's conic; reads at most `budget` texels; adds to `texels`.
 vec4 tf_ewa_level(sampler2D t, vec2 uv, int level, vec4 conic, int wrap, int budget,
                   inout int texels) {
-  ivec2 size = textureSize(t, level);
+  ivec2 size = tf_level_size(t, level);
   vec2 c = uv * vec2(size) - 0.5; // sample point in texel-centre coordinates
   float A = conic.x, B = conic.y, C = conic.z, F = conic.w;
   // Normalised coefficients: r^2 = a U^2 + b U V + cc V^2
@@ -265,8 +265,8 @@ vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso, int
     f = lod - float(l0);
     l1 = min(l0 + 1, last);
     if (l1 == l0) f = 0.0;
-    conic0 = tf_ewa_level_conic(axes, vec2(textureSize(t, l0)) / base);
-    conic1 = tf_ewa_level_conic(axes, vec2(textureSize(t, l1)) / base);
+    conic0 = tf_ewa_level_conic(axes, vec2(tf_level_size(t, l0)) / base);
+    conic1 = tf_ewa_level_conic(axes, vec2(tf_level_size(t, l1)) / base);
     float estimate = tf_ewa_estimate(conic0) + (f > 0.0 ? tf_ewa_estimate(conic1) : 0.0);
     if (estimate <= float(TF_EWA_MAX_TEXELS) || l0 >= last) break;
     lod = min(lod + 1.0, float(last));
@@ -339,7 +339,7 @@ vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap, o
   float s = 1023.0 / F;
   float a = A * s, b = B * s, cc = C * s;
   float invA = 1.0 / A;
-  ivec2 size = textureSize(t, level);
+  ivec2 size = tf_level_size(t, level);
 
   vec4 sum = vec4(0.0);
   float wsum = 0.0;
