@@ -76,14 +76,12 @@ vec4 tf_ripmap_bilinear(sampler2D atlas, vec2 uv, ivec2 base_size, ivec2 ij, int
   vec2 fl = floor(st);
   vec2 f = st - fl;
   ivec2 i0 = ivec2(fl);
-  int x0 = origin.x + tf_wrap(i0.x, size.x, wrap);
-  int x1 = origin.x + tf_wrap(i0.x + 1, size.x, wrap);
-  int y0 = origin.y + tf_wrap(i0.y, size.y, wrap);
-  int y1 = origin.y + tf_wrap(i0.y + 1, size.y, wrap);
-  vec4 t00 = texelFetch(atlas, ivec2(x0, y0), 0);
-  vec4 t10 = texelFetch(atlas, ivec2(x1, y0), 0);
-  vec4 t01 = texelFetch(atlas, ivec2(x0, y1), 0);
-  vec4 t11 = texelFetch(atlas, ivec2(x1, y1), 0);
+  ivec2 x = origin.x + tf_wrap_pair(i0.x, size.x, wrap);
+  ivec2 y = origin.y + tf_wrap_pair(i0.y, size.y, wrap);
+  vec4 t00 = texelFetch(atlas, ivec2(x.x, y.x), 0);
+  vec4 t10 = texelFetch(atlas, ivec2(x.y, y.x), 0);
+  vec4 t01 = texelFetch(atlas, ivec2(x.x, y.y), 0);
+  vec4 t11 = texelFetch(atlas, ivec2(x.y, y.y), 0);
   return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
 }
 
