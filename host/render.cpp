@@ -320,43 +320,67 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   return pc;
 }
 
-static void recordFrame(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeline, const PushConstants& pc, int frame) {
+/// One draw of the scene into `area` of the targets (dynamic rendering), clearing the area first
+/// or loading what is there.
+static void recordDraw(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set,
+                       const PushConstants& pc, VkRect2D area, bool clear) {
+  VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
   VkRenderingAttachmentInfo colors[2] = {};
   VkImageView views[2] = {r.color.view, r.stats.view};
   for (int i = 0; i < 2; ++i) {
     colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
     colors[i].imageView = views[i];
     colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colors[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colors[i].loadOp = load;
     colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   }
-  colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};         // background: black
+  colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};      // background: black
   colors[1].clearValue.color = {{-1.0f, -1000.0f, 0.0f, 0.0f}}; // not covered: no texels, no LOD
   VkRenderingAttachmentInfo depth = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = r.depth.view;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.loadOp = load;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo info = {VK_STRUCTURE_TYPE_RENDERING_INFO};
-  info.renderArea = {{0, 0}, {uint32_t(r.width), uint32_t(r.height)}};
+  info.renderArea = area;
   info.layerCount = 1;
   info.colorAttachmentCount = 2;
   info.pColorAttachments = colors;
   info.pDepthAttachment = &depth;
 
-  if (r.queryPool) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, r.queryPool, 2 * frame);
   vkCmdBeginRendering(cmd, &info);
   VkViewport viewport = {0.0f, 0.0f, float(r.width), float(r.height), 0.0f, 1.0f};
-  VkRect2D scissor = {{0, 0}, {uint32_t(r.width), uint32_t(r.height)}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdSetScissor(cmd, 0, 1, &area);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &r.descriptorSet, 0, nullptr);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &set, 0, nullptr);
   vkCmdPushConstants(cmd, r.pipelineLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
   vkCmdDraw(cmd, r.vertexCount, 1, 0, 0);
   vkCmdEndRendering(cmd);
+}
+
+/// One timed full-target frame (timestamps around the draw when the device has them).
+static void recordFrame(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeline, const PushConstants& pc, int frame) {
+  VkRect2D all = {{0, 0}, {uint32_t(r.width), uint32_t(r.height)}};
+  if (r.queryPool) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, r.queryPool, 2 * frame);
+  recordDraw(r, cmd, pipeline, r.descriptorSet, pc, all, true);
   if (r.queryPool) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, r.queryPool, 2 * frame + 1);
+}
+
+void recordTargetsForDrawing(const Renderer& r, VkCommandBuffer cmd) {
+  transitionImage(cmd, r.color.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  transitionImage(cmd, r.stats.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  VkImageMemoryBarrier depthBarrier = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  depthBarrier.srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  depthBarrier.dstAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  depthBarrier.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  depthBarrier.newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depthBarrier.srcQueueFamilyIndex = depthBarrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  depthBarrier.image = r.depth.image;
+  depthBarrier.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
+                       nullptr, 1, &depthBarrier);
 }
 
 static void recordReadback(const Renderer& r, VkCommandBuffer cmd) {
@@ -418,18 +442,7 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
   PushConstants pc = pushConstants(r, filter, settings);
   VkCommandBuffer cmd = beginOneTimeCommands(*r.device);
   if (r.queryPool) vkCmdResetQueryPool(cmd, r.queryPool, 0, 2 * kMaxFrames);
-  transitionImage(cmd, r.color.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  transitionImage(cmd, r.stats.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  VkImageMemoryBarrier depthBarrier = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  depthBarrier.srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  depthBarrier.dstAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  depthBarrier.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  depthBarrier.newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depthBarrier.srcQueueFamilyIndex = depthBarrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  depthBarrier.image = r.depth.image;
-  depthBarrier.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
-                       nullptr, 1, &depthBarrier);
+  recordTargetsForDrawing(r, cmd);
   for (int frame = 0; frame < frames; ++frame) {
     if (frame > 0) { // each frame redraws from scratch; order the passes
       VkMemoryBarrier barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER};
@@ -488,41 +501,7 @@ bool recordFilterDraw(Renderer& r, VkCommandBuffer cmd, const FilterInfo& filter
   writeDescriptors(r, filterSampler(r, filter, settings.lodBias));
   std::swap(set, r.descriptorSet);
 
-  VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-  VkRenderingAttachmentInfo colors[2] = {};
-  VkImageView views[2] = {r.color.view, r.stats.view};
-  for (int i = 0; i < 2; ++i) {
-    colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-    colors[i].imageView = views[i];
-    colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    colors[i].loadOp = load;
-    colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  }
-  colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};     // as recordFrame
-  colors[1].clearValue.color = {{-1.0f, -1000.0f, 0.0f, 0.0f}}; // not covered: no texels, no LOD
-  VkRenderingAttachmentInfo depth = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = r.depth.view;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = load;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  depth.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo info = {VK_STRUCTURE_TYPE_RENDERING_INFO};
-  info.renderArea = area;
-  info.layerCount = 1;
-  info.colorAttachmentCount = 2;
-  info.pColorAttachments = colors;
-  info.pDepthAttachment = &depth;
-
-  PushConstants pc = pushConstants(r, filter, settings);
-  vkCmdBeginRendering(cmd, &info);
-  VkViewport viewport = {0.0f, 0.0f, float(r.width), float(r.height), 0.0f, 1.0f};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &area);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, r.pipelineLayout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
-  vkCmdDraw(cmd, r.vertexCount, 1, 0, 0);
-  vkCmdEndRendering(cmd);
+  recordDraw(r, cmd, pipeline, set, pushConstants(r, filter, settings), area, clear);
   return true;
 }
 

@@ -71,6 +71,10 @@ void destroyRenderer(Renderer& renderer);
 bool renderFilter(Renderer& renderer, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
                   std::string& error);
 
+/// Records the barriers that make the colour, stats and depth targets drawable (their contents
+/// are discarded): what recordFilterDraw expects before the first draw of a frame.
+void recordTargetsForDrawing(const Renderer& renderer, VkCommandBuffer commands);
+
 /// Records one filter's draw into the caller's command buffer (the viewer's path: no submit, no
 /// timestamps, no readback). Renders with dynamic rendering into `area` of the colour, stats and
 /// depth targets, scissored to it; clear = true clears the area first, false loads what is there.

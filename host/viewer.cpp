@@ -489,18 +489,7 @@ static void frameRect(VkCommandBuffer cmd, const Overlay& o, int x0, int y0, int
 // end: renderer colour TRANSFER_SRC, stats TRANSFER_SRC, display TRANSFER_SRC).
 static bool recordScene(VkCommandBuffer cmd, Renderer& r, const Overlay& o, const ViewState& s,
                         const RenderSettings& settings, VkQueryPool queries, std::string& error) {
-  transitionImage(cmd, r.color.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  transitionImage(cmd, r.stats.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  VkImageMemoryBarrier depth = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  depth.srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  depth.dstAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  depth.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  depth.newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.srcQueueFamilyIndex = depth.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  depth.image = r.depth.image;
-  depth.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
-                       nullptr, 1, &depth);
+  recordTargetsForDrawing(r, cmd);
 
   int w = r.width, h = r.height;
   int split = s.right >= 0 ? std::clamp(int(std::lround(s.divider * w)), 1, w - 1) : w;
