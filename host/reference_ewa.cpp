@@ -2,6 +2,8 @@
 // shaders/include/texfilter/ewa.glsl, whose steps this follows one to one).
 #include "reference_ewa.h"
 
+#include "reference.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -22,27 +24,6 @@ void sanitize(glm::vec2& jx, glm::vec2& jy) {
   if (m > 1e8f) {
     jx *= 1e8f / m;
     jy *= 1e8f / m;
-  }
-}
-
-/// i mod n in [0, n) for any sign of i.
-int imod(int i, int n) {
-  int r = i % n;
-  return r < 0 ? r + n : r;
-}
-
-/// Texel index wrapping as texfilter/bilinear.glsl's tf_wrap (Vulkan "Wrapping Operation").
-int wrapIndex(int i, int n, WrapMode mode) {
-  switch (mode) {
-  case WrapMode::Clamp:
-    return std::clamp(i, 0, n - 1);
-  case WrapMode::Mirror: {
-    int a = imod(i, 2 * n) - n;
-    return (n - 1) - (a >= 0 ? a : -(1 + a));
-  }
-  case WrapMode::Repeat:
-  default:
-    return imod(i, n);
   }
 }
 
@@ -179,7 +160,7 @@ glm::vec4 ewaSampleLevel(const ImageF& level, glm::vec2 uv, const EwaConic& coni
   float wsum = 0.0f;
   const int read = scanConic(conic, c, maxTexels, [&](int x, int y, float r2) {
     const float w = ewaWeight(r2);
-    sum += w * level.at(wrapIndex(x, level.width, wrap), wrapIndex(y, level.height, wrap));
+    sum += w * level.at(referenceWrap(x, level.width, wrap), referenceWrap(y, level.height, wrap));
     wsum += w;
   });
   if (texels) *texels += read;
@@ -187,7 +168,7 @@ glm::vec4 ewaSampleLevel(const ImageF& level, glm::vec2 uv, const EwaConic& coni
   // Nothing read (a zero budget): the nearest texel
   if (texels) *texels += 1;
   const int nx = int(std::floor(c.x + 0.5f)), ny = int(std::floor(c.y + 0.5f));
-  return level.at(wrapIndex(nx, level.width, wrap), wrapIndex(ny, level.height, wrap));
+  return level.at(referenceWrap(nx, level.width, wrap), referenceWrap(ny, level.height, wrap));
 }
 
 glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,

@@ -217,20 +217,3 @@ std::string driverIdentity(const std::string& description) {
   return std::regex_replace(description, std::regex(", [0-9]+ bits\\)"), ")");
 }
 
-bool writeFloatExr(const ImageF& image, const std::string& path, std::string& error) {
-  std::string tmp = path + ".tmp.exr";
-  auto out = OIIO::ImageOutput::create(tmp);
-  if (!out) { error = path + ": " + OIIO::geterror(); return false; }
-  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
-  spec.attribute("compression", "zip");
-  std::vector<float> rgb(size_t(image.width) * image.height * 3);
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = image.pixels[i][c];
-  if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) || !out->close()) {
-    error = path + ": " + out->geterror();
-    std::filesystem::remove(tmp);
-    return false;
-  }
-  std::filesystem::rename(tmp, path);
-  return true;
-}

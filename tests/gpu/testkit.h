@@ -57,5 +57,3 @@ void trilinearColorRange(const std::vector<ImageF>& levels, glm::dvec2 uv, doubl
 /// Mesa 22.3.6"): references are per driver version; the vector width is absorbed by tolerances.
 std::string driverIdentity(const std::string& description);
 
-/// Writes a float32 RGB EXR (for masks and debugging). Returns false with a message on error.
-bool writeFloatExr(const ImageF& image, const std::string& path, std::string& error);

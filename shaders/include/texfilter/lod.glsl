@@ -124,16 +124,23 @@ float tf_lod_max_component(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
   return clamp(log2(max(rho, 5.4210109e-20)), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX); // 2^-64
 }
 
-/// Anisotropic D (spec "Scale Factor Operation"): log2(rho_max / eta) with
-/// eta = min(rho_max / rho_min, max_aniso); eta is returned too (1 <= eta <= max_aniso: the number
-/// of probes an anisotropic filter takes along the major axis). max_aniso < 1 is taken as 1.
-float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso, out float eta) {
+/// (rho_max, rho_min): the longer and the shorter of the two derivative vectors' Euclidean
+/// lengths in texels (the spec's rho_x, rho_y), sanitized.
+vec2 tf_lod_rho_range(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
   vec2 fx = tf_lod_sanitize(duv_dx * tex_size);
   vec2 fy = tf_lod_sanitize(duv_dy * tex_size);
   float rx = sqrt(dot(fx, fx));
   float ry = sqrt(dot(fy, fy));
-  float rho_max = max(rx, ry);
-  float rho_min = min(rx, ry);
+  return vec2(max(rx, ry), min(rx, ry));
+}
+
+/// Anisotropic D (spec "Scale Factor Operation"): log2(rho_max / eta) with
+/// eta = min(rho_max / rho_min, max_aniso); eta is returned too (1 <= eta <= max_aniso: the number
+/// of probes an anisotropic filter takes along the major axis). max_aniso < 1 is taken as 1.
+float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso, out float eta) {
+  vec2 rho_range = tf_lod_rho_range(duv_dx, duv_dy, tex_size);
+  float rho_max = rho_range.x;
+  float rho_min = rho_range.y;
   float a = max(max_aniso, 1.0);
   // Clamp the eccentricity: rho_max / eta = max(rho_min, rho_max / max_aniso).
   float rho = max(rho_min, rho_max / a);
@@ -149,12 +156,9 @@ float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso) {
 /// The anisotropy ratio rho_max / rho_min of the footprint (spec's rho_x, rho_y as Euclidean
 /// lengths), in [1, 2^32]: 1 for a zero footprint, 2^32 when rho_min is 0 and rho_max is not.
 float tf_anisotropy(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
-  vec2 fx = tf_lod_sanitize(duv_dx * tex_size);
-  vec2 fy = tf_lod_sanitize(duv_dy * tex_size);
-  float rx = sqrt(dot(fx, fx));
-  float ry = sqrt(dot(fy, fy));
-  float rho_max = max(rx, ry);
-  float rho_min = min(rx, ry);
+  vec2 rho_range = tf_lod_rho_range(duv_dx, duv_dy, tex_size);
+  float rho_max = rho_range.x;
+  float rho_min = rho_range.y;
   if (rho_max <= 0.0) return 1.0;
   return clamp(rho_max / max(rho_min, rho_max * 2.3283064e-10), 1.0, 4294967296.0);
 }
