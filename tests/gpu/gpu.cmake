@@ -24,7 +24,8 @@ set(texfilter_gpu_groups
   "gpu.degenerate|Gpu.DegenerateDerivativesStayFinite|gpu"
   "gpu.determinism|Gpu.RendersAreBitIdentical|gpu,determinism"
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
-  "gpu.cli|Cli.*|gpu,cli")
+  "gpu.cli|Cli.*|gpu,cli"
+  "gpu.quality|Gpu.SupersampleConverges:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality")
 foreach(group ${texfilter_gpu_groups})
   string(REPLACE "|" ";" parts "${group}")
   list(GET parts 0 name)

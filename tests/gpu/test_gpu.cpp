@@ -6,6 +6,7 @@
 #include "device.h"
 #include "filters.h"
 #include "image_io.h"
+#include "metrics.h"
 #include "render.h"
 #include "scene.h"
 #include "testkit.h"
@@ -476,4 +477,42 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   ::testing::AddGlobalTestEnvironment(new GpuEnvironment);
   return RUN_ALL_TESTS();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Quality against the ground truth (issues 4 and 5), at a reduced size so the suite stays fast;
+// the full-size figures are in the README (tools/make-docs.sh).
+
+// The supersampled reference converges: doubling N per axis changes it less each time.
+TEST_F(Gpu, SupersampleConverges) {
+  Scene scene = loadOrDie(sourcePath("scenes/plane.toml"));
+  Render r(scene, 160, 90);
+  auto reference = [&](int spp) {
+    RenderSettings settings;
+    settings.spp = spp;
+    return r.run("supersample", settings).color;
+  };
+  ImageF s8 = reference(8), s16 = reference(16), s32 = reference(32);
+  double d8to16 = compareImages(s16, s8).rmse;
+  double d16to32 = compareImages(s32, s16).rmse;
+  std::printf("[converge] rmse(16x16, 8x8) = %.5f, rmse(32x32, 16x16) = %.5f\n", d8to16, d16to32);
+  EXPECT_LT(d16to32, d8to16);
+  EXPECT_GT(d8to16, 0.0); // the strata really differ
+}
+
+// ewa beats hw-trilinear and is at least as close to the truth as lavapipe's own anisotropic
+// filter on plane and tunnel; the ripmap beats hw-trilinear on the axis-aligned plane.
+TEST_F(Gpu, AnisotropicFiltersBeatTrilinear) {
+  for (const char* sceneName : {"plane", "tunnel"}) {
+    Scene scene = loadOrDie(sourcePath(std::string("scenes/") + sceneName + ".toml"));
+    Render r(scene, 320, 180);
+    ImageF truth = r.run("supersample").color;
+    auto rmse = [&](const char* filter) { return compareImages(r.run(filter).color, truth).rmse; };
+    double trilinear = rmse("hw-trilinear"), aniso = rmse("hw-aniso16"), ewa = rmse("ewa"), ripmap = rmse("ripmap");
+    std::printf("[quality] %-7s rmse: hw-trilinear %.4f  hw-aniso16 %.4f  ewa %.4f  ripmap %.4f\n", sceneName,
+                trilinear, aniso, ewa, ripmap);
+    EXPECT_LT(ewa, trilinear) << sceneName;
+    EXPECT_LE(ewa, aniso) << sceneName;
+    if (std::string(sceneName) == "plane") EXPECT_LT(ripmap, trilinear);
+  }
 }
