@@ -35,7 +35,8 @@
 //                     so the unit circle visibly overblurs. R = 0.70 matches the box's variance.
 //   TF_EWA_USE_TABLE  weights from a 33-entry table, linearly interpolated, instead of exp()
 //                     (off by default: exp is one or two instructions on a GPU; a table lookup
-//                     is an indexed load. Measure on your target.)
+//                     is an indexed load. Measured on lavapipe, plane 1280x720: the table made
+//                     ewa 4.4x slower (701 vs 151 ms; the array lives in memory there).)
 //   TF_EWA_MAX_TEXELS hard cap on texels read per pixel, both levels together   (default 512)
 //                     (with max_aniso 16 the worst case is about 400: minor axis in [1, 2) texels
 //                     at the finer level, +1 reconstruction, major 16x the minor; a footprint
