@@ -101,6 +101,7 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
 int main(int argc, char** argv) {
   CLI::App app{"texfilter: texture filtering by hand, compared with the hardware sampler and the truth"};
   app.require_subcommand(1);
+  app.fallthrough(); // --device may also follow the subcommand
   std::string deviceName;
   app.add_option("--device", deviceName, "pick the Vulkan device whose name contains this (default: lavapipe/CPU)");
 

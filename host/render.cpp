@@ -430,6 +430,12 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
     error = "this device's queue has no timestamp support (--time)";
     return false;
   }
+  float maxBias = r.device->properties.limits.maxSamplerLodBias;
+  if (filter.family == FilterFamily::Hardware && std::fabs(settings.lodBias) > maxBias) {
+    error = "--lod-bias " + std::to_string(settings.lodBias) + ": this device's samplers allow at most +-" +
+            std::to_string(maxBias) + " (maxSamplerLodBias)";
+    return false;
+  }
   if (filter.family == FilterFamily::Aniso && !r.hasRipmap) {
     error = std::string(filter.name) + ": the renderer was created without the ripmap";
     return false;

@@ -1,4 +1,5 @@
-# Sourced by the tool scripts: selects lavapipe unless TEXFILTER_DEVICE names another device.
+# Sourced by the tool scripts: selects lavapipe unless TEXFILTER_DEVICE names another device
+# (then the loader sees every installed driver and the tools pass --device "$TEXFILTER_DEVICE").
 # lavapipe is picked by pointing the Vulkan loader at its ICD only.
 if [[ -z "${TEXFILTER_DEVICE:-}" && -z "${VK_DRIVER_FILES:-}" ]]; then
   for icd in /usr/share/vulkan/icd.d/lvp_icd.*.json; do
