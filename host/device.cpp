@@ -151,8 +151,9 @@ static void queryProperties(Device& device) {
   props2.pNext = &device.driver;
   vkGetPhysicalDeviceProperties2(device.physical, &props2);
   device.properties = props2.properties;
-  device.quadDerivatives = (device.subgroup.supportedOperations & VK_SUBGROUP_FEATURE_QUAD_BIT) &&
-                           (device.subgroup.supportedStages & VK_SHADER_STAGE_FRAGMENT_BIT);
+  bool fragment = device.subgroup.supportedStages & VK_SHADER_STAGE_FRAGMENT_BIT;
+  device.quadDerivatives = fragment && (device.subgroup.supportedOperations & VK_SUBGROUP_FEATURE_QUAD_BIT);
+  device.subgroupArithmetic = fragment && (device.subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
   uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device.physical, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);

@@ -37,6 +37,7 @@ struct Device {
   VkPhysicalDeviceDriverProperties driver = {};
   VkPhysicalDeviceSubgroupProperties subgroup = {};
   bool quadDerivatives = false; // subgroup quad operations in fragment shaders (--derivs coarse)
+  bool subgroupArithmetic = false; // subgroup arithmetic in fragment shaders (aniso.frag's probe loop)
   bool timestamps = false;
   bool validation = false;
   int validationMessages = 0;   // counted by the debug messenger; any message fails the command

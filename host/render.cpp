@@ -420,8 +420,9 @@ static double medianDrawMs(const Renderer& r, int frames) {
   return frames % 2 ? ms[frames / 2] : 0.5 * (ms[frames / 2 - 1] + ms[frames / 2]);
 }
 
-bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
-                  std::string& error) {
+/// What the device or the renderer cannot do for this filter and these settings, as an error.
+static bool checkFilterSupported(const Renderer& r, const FilterInfo& filter, const RenderSettings& settings,
+                                 std::string& error) {
   if (filter.manual && settings.derivMode == tf::kDerivsCoarse && !r.device->quadDerivatives) {
     error = "--derivs coarse needs subgroup quad operations in fragment shaders, which this device lacks";
     return false;
@@ -436,10 +437,20 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
             std::to_string(maxBias) + " (maxSamplerLodBias)";
     return false;
   }
+  if (filter.family == FilterFamily::Aniso && !r.device->subgroupArithmetic) {
+    error = std::string(filter.name) + " needs subgroup arithmetic in fragment shaders, which this device lacks";
+    return false;
+  }
   if (filter.family == FilterFamily::Aniso && !r.hasRipmap) {
     error = std::string(filter.name) + ": the renderer was created without the ripmap";
     return false;
   }
+  return true;
+}
+
+bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
+                  std::string& error) {
+  if (!checkFilterSupported(r, filter, settings, error)) return false;
   VkPipeline pipeline;
   if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
   writeDescriptors(r, filterSampler(r, filter, settings.lodBias));
@@ -495,10 +506,7 @@ static VkDescriptorSet drawSet(Renderer& r, const FilterInfo& filter) {
 
 bool recordFilterDraw(Renderer& r, VkCommandBuffer cmd, const FilterInfo& filter, const RenderSettings& settings,
                       VkRect2D area, bool clear, std::string& error) {
-  if (filter.manual && settings.derivMode == tf::kDerivsCoarse && !r.device->quadDerivatives) {
-    error = "--derivs coarse needs subgroup quad operations in fragment shaders, which this device lacks";
-    return false;
-  }
+  if (!checkFilterSupported(r, filter, settings, error)) return false;
   VkPipeline pipeline;
   if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
   // writeDescriptors writes r.descriptorSet: point it at this filter's set for the write.

@@ -29,6 +29,8 @@
 #include "texfilter/lod.glsl"
 #include "texfilter/ripmap.glsl"
 #include "texfilter/ewa.glsl"
+// Probe loops bounded per subgroup (uniform control flow: lavapipe samples per lane otherwise).
+#define TF_EWA_APPROX_SUBGROUP_LOOP
 #include "texfilter/ewa_approx.glsl"
 
 // The debug-cost ramp (see the header).
