@@ -68,6 +68,7 @@ vec2 tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size) {
 }
 
 // Bilinear filtering of ripmap level (i, j) with texelFetch, wrapped in the level's own rectangle.
+// Precondition: for TF_WRAP_REPEAT, uv in [0, 1) (tf_ripmap reduces it first).
 vec4 tf_ripmap_bilinear(sampler2D atlas, vec2 uv, ivec2 base_size, ivec2 ij, int wrap) {
   ivec2 n = max(base_size, ivec2(1));
   ivec2 size = max(n >> ij, ivec2(1));
@@ -76,8 +77,15 @@ vec4 tf_ripmap_bilinear(sampler2D atlas, vec2 uv, ivec2 base_size, ivec2 ij, int
   vec2 fl = floor(st);
   vec2 f = st - fl;
   ivec2 i0 = ivec2(fl);
-  ivec2 x = origin.x + tf_wrap_pair(i0.x, size.x, wrap);
-  ivec2 y = origin.y + tf_wrap_pair(i0.y, size.y, wrap);
+  ivec2 x, y;
+  if (wrap == TF_WRAP_REPEAT) {
+    // uv is in [0, 1) here (tf_ripmap reduces it), so i0 is in [-1, size - 1]: no modulo needed
+    x = origin.x + ivec2(i0.x < 0 ? size.x - 1 : i0.x, i0.x + 1 >= size.x ? 0 : i0.x + 1);
+    y = origin.y + ivec2(i0.y < 0 ? size.y - 1 : i0.y, i0.y + 1 >= size.y ? 0 : i0.y + 1);
+  } else {
+    x = origin.x + tf_wrap_pair(i0.x, size.x, wrap);
+    y = origin.y + tf_wrap_pair(i0.y, size.y, wrap);
+  }
   vec4 t00 = texelFetch(atlas, ivec2(x.x, y.x), 0);
   vec4 t10 = texelFetch(atlas, ivec2(x.y, y.x), 0);
   vec4 t01 = texelFetch(atlas, ivec2(x.x, y.y), 0);
@@ -110,11 +118,10 @@ vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_si
     bool upperX = (k & 1) != 0;
     bool upperY = (k & 2) != 0;
     float w = (upperX ? f.x : 1.0 - f.x) * (upperY ? f.y : 1.0 - f.y);
-    if (w > 0.0) {
-      ivec2 ij = ivec2(upperX ? i1.x : i0.x, upperY ? i1.y : i0.y);
-      sum += w * tf_ripmap_bilinear(atlas, uv, n, ij, wrap);
-      texels += 4;
-    }
+    // All four in uniform control flow (a zero weight adds nothing; it is not counted as read)
+    ivec2 ij = ivec2(upperX ? i1.x : i0.x, upperY ? i1.y : i0.y);
+    sum += w * tf_ripmap_bilinear(atlas, uv, n, ij, wrap);
+    texels += w > 0.0 ? 4 : 0;
   }
   return sum;
 }
