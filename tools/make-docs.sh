@@ -13,11 +13,13 @@ mkdir -p "$work" docs
 
 # The main job: compare every filter on the default scene; its sheet and results table.
 $tf compare --scene scenes/plane.toml --out "$work/plane" --filters all,debug-lod,debug-aniso,debug-cost --quiet
-oiiotool "$work/plane/sheet.png" --fit 1000x0 -o docs/plane-sheet.png
 python3 tools/results-table.py "$work/plane/report.json" --replace README.md
+# The README's picture: the same comparison for the filters that tell the story (a small file).
+$tf compare --scene scenes/plane.toml --out "$work/plane-key" --filters hw-nearest,hw-trilinear,hw-aniso16,trilinear,ripmap,ewa,ewa-approx --quiet
+oiiotool "$work/plane-key/sheet.png" --fit 900x0 -o docs/plane-sheet.png
 
 # D toward the horizon, and the anisotropy ratio.
-oiiotool "$work/plane/debug-lod.png" "$work/plane/debug-aniso.png" --mosaic 2x1 --fit 1000x0 -o docs/plane-debug.png
+oiiotool "$work/plane/debug-lod.png" "$work/plane/debug-aniso.png" --mosaic 2x1 --fit 900x0 -o docs/plane-debug.png
 
 # Why interpolation must be perspective-correct: the same quad, affine vs perspective-correct uv.
 $tf render --scene scenes/perspective.toml --filter trilinear --out "$work/perspective.png" --width 640 --height 360
@@ -27,7 +29,7 @@ oiiotool "$work/perspective.png" "$work/perspective-affine.png" --mosaic 2x1 -o 
 # Where the ripmap falls back to blur: diagonal anisotropy (rotated-plane), ripmap vs ewa.
 $tf compare --scene scenes/rotated-plane.toml --out "$work/rotated" --filters ripmap,ewa,hw-trilinear --width 640 --height 360 --quiet
 oiiotool "$work/rotated/ripmap.png" "$work/rotated/ewa.png" "$work/rotated/ripmap.err.png" "$work/rotated/ewa.err.png" \
-  --mosaic 2x2 --fit 1000x0 -o docs/rotated-ripmap.png
+  --mosaic 2x2 --fit 800x0 -o docs/rotated-ripmap.png
 python3 tools/results-table.py "$work/rotated/report.json" > "$work/rotated/table.md"
 python3 tools/mdblock.py README.md rotated < "$work/rotated/table.md"
 
