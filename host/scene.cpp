@@ -375,7 +375,7 @@ bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& m
     return false;
   mesh.kind = MeshKind(kind);
   std::string prefix = name + " (" + showValue(*kindNode) + ")";
-  bool keysOk = mesh.kind == MeshKind::Plane ? checkKeys(ctx, *t, prefix, {"kind", "size", "repeat"})
+  bool keysOk = mesh.kind == MeshKind::Plane ? checkKeys(ctx, *t, prefix, {"kind", "size", "repeat", "rotate_deg"})
                 : mesh.kind == MeshKind::Quad
                     ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "center", "extent", "axis_u", "axis_v"})
                     : checkKeys(ctx, *t, prefix, {"kind", "repeat", "radius", "length", "start", "segments"});
@@ -388,6 +388,12 @@ bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& m
   if (auto n = t->get("size");
       n && (!readFloat(ctx, *n, key("size"), mesh.size) || !requirePositive(ctx, *n, key("size"), mesh.size)))
     return false;
+  if (auto n = t->get("rotate_deg")) {
+    if (!readFloat(ctx, *n, key("rotate_deg"), mesh.rotateDeg))
+      return false;
+    if (!(std::fabs(mesh.rotateDeg) <= 360.0f))
+      return fail(ctx, lineOf(*n, tableLine), keyValue(key("rotate_deg"), *n) + ": must be in [-360, 360]");
+  }
   if (auto n = t->get("center"); n && !readVec3(ctx, *n, key("center"), mesh.center))
     return false;
   if (auto n = t->get("extent")) {
@@ -526,7 +532,11 @@ void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh) {
     glm::vec2 uv[4];
     for (int i = 0; i < 4; ++i)
       uv[i] = glm::vec2(p[i].x / mesh.size + 0.5f, p[i].z / mesh.size + 0.5f) * mesh.repeat;
-    pushQuad(triangles, p, uv);
+    // rotate_deg turns the plane (and so its texture) about y: texture axes diagonal to the view.
+    float c = std::cos(glm::radians(mesh.rotateDeg)), s = std::sin(glm::radians(mesh.rotateDeg));
+    glm::vec3 turned[4];
+    for (int i = 0; i < 4; ++i) turned[i] = {c * p[i].x + s * p[i].z, 0.0f, -s * p[i].x + c * p[i].z};
+    pushQuad(triangles, turned, uv);
     break;
   }
   case MeshKind::Quad: {

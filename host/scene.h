@@ -36,6 +36,7 @@ struct MeshDesc {
   glm::vec2 repeat = {1.0f, 1.0f};    // uv scale: "repeat = 4.0" or "repeat = [4.0, 2.0]"
   // plane: y = 0, x and z in [-size/2, size/2]; uv = (x/size + 1/2, z/size + 1/2) * repeat
   float size = 100.0f;
+  float rotateDeg = 0.0f; // plane: turned about its normal (y) by this angle, its uv with it
   // quad: centre, extent along axis_u and axis_v; uv (0,0) at centre - u/2 + v/2 (top-left when
   // axis_v points up on screen), u grows along axis_u, v grows along -axis_v (rows go down)
   glm::vec3 center = {0.0f, 0.0f, 0.0f};

@@ -228,6 +228,7 @@ TEST(SceneErrors, OutOfRange) {
   text = kMinimal;
   text.insert(text.find("[[mesh]]"), "size = 8193\n");
   expectError(text, 7, "[texture] size = 8193: must be in [1, 8192]");
+  expectError(std::string(kMinimal) + "rotate_deg = 400\n", 9, "rotate_deg = 400: must be in [-360, 360]");
 }
 
 TEST(SceneErrors, NonFiniteNumbers) {
@@ -398,6 +399,24 @@ TEST(SceneMesh, PlaneTrianglesAndCornerUv) {
   // Counter-clockwise seen from above: the normal points up.
   glm::vec3 n = glm::cross(tris[1].position - tris[0].position, tris[2].position - tris[0].position);
   EXPECT_GT(n.y, 0.0f);
+}
+
+// rotate_deg turns the plane about y and its texture with it: a corner keeps its uv and moves to
+// the rotated position (90 degrees: (x, z) -> (z, -x)).
+TEST(SceneMesh, RotatedPlaneTurnsItsTexture) {
+  MeshDesc plane;
+  plane.kind = MeshKind::Plane;
+  plane.size = 10.0f;
+  std::vector<Vertex> straight, turned;
+  appendMeshTriangles(straight, plane);
+  plane.rotateDeg = 90.0f;
+  appendMeshTriangles(turned, plane);
+  ASSERT_EQ(turned.size(), straight.size());
+  for (size_t i = 0; i < turned.size(); ++i) {
+    EXPECT_EQ(turned[i].uv, straight[i].uv);
+    EXPECT_NEAR(turned[i].position.x, straight[i].position.z, 1e-5f);
+    EXPECT_NEAR(turned[i].position.z, -straight[i].position.x, 1e-5f);
+  }
 }
 
 TEST(SceneMesh, QuadCornersFollowTheDocumentedUv) {
