@@ -160,7 +160,7 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
                       {"ripmap_bytes", renderer.ripmapBytes},
                       {"mip_chain_over_level0", double(renderer.textureBytes) / double(renderer.level0Bytes)},
                       {"ripmap_over_level0", double(renderer.ripmapBytes) / double(renderer.level0Bytes)}}},
-          {"wall_s", wallSeconds},
+          {"render_wall_s", wallSeconds}, // rendering and metrics, before the files are written
           {"filters", filters}};
 }
 
@@ -263,7 +263,9 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
         !publish(staging, c.outDir, error))
       code = fail(kExitFailure);
     else if (!c.quiet)
-      std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s)\n", c.outDir.c_str(), results.size(), wall);
+      std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",
+                   c.outDir.c_str(), results.size(), wall,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   destroyRenderer(renderer);
   return closeDevice(device, code);
