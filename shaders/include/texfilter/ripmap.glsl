@@ -33,8 +33,8 @@
 //   result = sum over i in {floor(lx), floor(lx)+1}, j in {floor(ly), floor(ly)+1} of
 //            wx(i) wy(j) bilinear_ij(uv),  wx = (1 - fract(lx), fract(lx)), wy likewise.
 //   bilinear_ij wraps its four texel indices in the level's own size, then adds the level's atlas
-//   origin, so a level never bleeds into its neighbours in the atlas. Levels with weight 0 are
-//   skipped (4 texels when magnifying or on exact levels, 16 in general).
+//   origin, so a level never bleeds into its neighbours in the atlas. Levels with weight 0 count
+//   as not read (4 texels when magnifying or on exact levels, 16 in general).
 // Degenerate derivatives (0, NaN, Inf) give level 0 or the last level: always a finite colour.
 //
 // Paper: L. Williams, "Pyramidal Parametrics" (SIGGRAPH 1983) for the mip pyramid and its
@@ -46,11 +46,16 @@
 
 #include "texfilter/bilinear.glsl"
 
+// Atlas origin along one axis of level i of a base size n (i in [0, floor(log2 n)], see the
+// header): the sum of max(1, n >> i') over i' < i.
+int tf_ripmap_origin(int n, int i) {
+  return 2 * (n - (n >> i)) - bitCount(n) + bitCount(n >> i);
+}
+
 // Atlas origin of level (i, j); i and j must lie in [0, floor(log2 size)] (see the header).
 ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij) {
   ivec2 n = max(base_size, ivec2(1));
-  ivec2 m = n >> ij;
-  return 2 * (n - m) - bitCount(n) + bitCount(m);
+  return ivec2(tf_ripmap_origin(n.x, ij.x), tf_ripmap_origin(n.y, ij.y));
 }
 
 // The (x, y) ripmap level of a footprint: log2 of its texel extent along u and along v, clamped
@@ -67,30 +72,38 @@ vec2 tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size) {
   return min(level, last);
 }
 
-// Bilinear filtering of ripmap level (i, j) with texelFetch, wrapped in the level's own rectangle.
-// Precondition: for TF_WRAP_REPEAT, uv in [0, 1) (tf_ripmap reduces it first).
-vec4 tf_ripmap_bilinear(sampler2D atlas, vec2 uv, ivec2 base_size, ivec2 ij, int wrap) {
-  ivec2 n = max(base_size, ivec2(1));
-  ivec2 size = max(n >> ij, ivec2(1));
-  ivec2 origin = tf_ripmap_offset(n, ij);
-  vec2 st = uv * vec2(size) - 0.5;
-  vec2 fl = floor(st);
-  vec2 f = st - fl;
-  ivec2 i0 = ivec2(fl);
-  ivec2 x, y;
-  if (wrap == TF_WRAP_REPEAT) {
-    // uv is in [0, 1) here (tf_ripmap reduces it), so i0 is in [-1, size - 1]: no modulo needed
-    x = origin.x + ivec2(i0.x < 0 ? size.x - 1 : i0.x, i0.x + 1 >= size.x ? 0 : i0.x + 1);
-    y = origin.y + ivec2(i0.y < 0 ? size.y - 1 : i0.y, i0.y + 1 >= size.y ? 0 : i0.y + 1);
-  } else {
-    x = origin.x + tf_wrap_pair(i0.x, size.x, wrap);
-    y = origin.y + tf_wrap_pair(i0.y, size.y, wrap);
-  }
+// One axis of a level's bilinear footprint: the two wrapped atlas coordinates along that axis
+// (the level's own size, plus the level's atlas origin) in xy and the lerp fraction in z.
+// n: the base size along the axis, i: the level, c: uv along the axis (in [0, 1) for repeat).
+vec3 tf_ripmap_axis(float c, int n, int i, int wrap) {
+  int size = max(n >> i, 1);
+  int origin = tf_ripmap_origin(n, i);
+  float st = c * float(size) - 0.5;
+  float fl = floor(st);
+  int i0 = int(fl);
+  ivec2 pair;
+  if (wrap == TF_WRAP_REPEAT) // c is in [0, 1) here, so i0 is in [-1, size - 1]: no modulo needed
+    pair = ivec2(i0 < 0 ? size - 1 : i0, i0 + 1 >= size ? 0 : i0 + 1);
+  else
+    pair = tf_wrap_pair(i0, size, wrap);
+  return vec3(vec2(pair + origin), st - fl);
+}
+
+// Bilinear filtering of one level from its two axes (tf_ripmap_axis): 4 texelFetch.
+vec4 tf_ripmap_fetch(sampler2D atlas, vec3 ax, vec3 ay) {
+  ivec2 x = ivec2(ax.xy), y = ivec2(ay.xy);
   vec4 t00 = texelFetch(atlas, ivec2(x.x, y.x), 0);
   vec4 t10 = texelFetch(atlas, ivec2(x.y, y.x), 0);
   vec4 t01 = texelFetch(atlas, ivec2(x.x, y.y), 0);
   vec4 t11 = texelFetch(atlas, ivec2(x.y, y.y), 0);
-  return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
+  return mix(mix(t00, t10, ax.z), mix(t01, t11, ax.z), ay.z);
+}
+
+// Bilinear filtering of ripmap level (i, j) with texelFetch, wrapped in the level's own rectangle.
+// Precondition: for TF_WRAP_REPEAT, uv in [0, 1) (tf_ripmap reduces it first).
+vec4 tf_ripmap_bilinear(sampler2D atlas, vec2 uv, ivec2 base_size, ivec2 ij, int wrap) {
+  ivec2 n = max(base_size, ivec2(1));
+  return tf_ripmap_fetch(atlas, tf_ripmap_axis(uv.x, n.x, ij.x, wrap), tf_ripmap_axis(uv.y, n.y, ij.y, wrap));
 }
 
 vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap,
@@ -111,18 +124,15 @@ vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_si
   vec2 f = level - vec2(i0);
   ivec2 i1 = min(i0 + 1, last);
 
-  // Blend the four neighbouring levels (quadrilinear); skip levels whose weight is 0
-  vec4 sum = vec4(0.0);
-  texels = 0;
-  for (int k = 0; k < 4; ++k) {
-    bool upperX = (k & 1) != 0;
-    bool upperY = (k & 2) != 0;
-    float w = (upperX ? f.x : 1.0 - f.x) * (upperY ? f.y : 1.0 - f.y);
-    // All four in uniform control flow (a zero weight adds nothing; it is not counted as read)
-    ivec2 ij = ivec2(upperX ? i1.x : i0.x, upperY ? i1.y : i0.y);
-    sum += w * tf_ripmap_bilinear(atlas, uv, n, ij, wrap);
-    texels += w > 0.0 ? 4 : 0;
-  }
+  // Blend the four neighbouring levels (quadrilinear). Each axis's coordinates are shared by the
+  // two levels that use it; all four in uniform control flow (a zero weight adds nothing and is
+  // not counted as read).
+  vec3 x0 = tf_ripmap_axis(uv.x, n.x, i0.x, wrap), x1 = tf_ripmap_axis(uv.x, n.x, i1.x, wrap);
+  vec3 y0 = tf_ripmap_axis(uv.y, n.y, i0.y, wrap), y1 = tf_ripmap_axis(uv.y, n.y, i1.y, wrap);
+  vec4 w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
+  vec4 sum = w.x * tf_ripmap_fetch(atlas, x0, y0) + w.y * tf_ripmap_fetch(atlas, x1, y0) +
+             w.z * tf_ripmap_fetch(atlas, x0, y1) + w.w * tf_ripmap_fetch(atlas, x1, y1);
+  texels = 4 * ((w.x > 0.0 ? 1 : 0) + (w.y > 0.0 ? 1 : 0) + (w.z > 0.0 ? 1 : 0) + (w.w > 0.0 ? 1 : 0));
   return sum;
 }
 
