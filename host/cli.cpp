@@ -30,6 +30,7 @@ bool loadSceneForCommand(Scene& scene, CommonOptions& options) {
   if (options.height > 0) scene.height = options.height;
   if (options.affine) scene.affineUv = true;
   options.settings.affineUv = scene.affineUv;
+  options.settings.pixelFilter = options.pixelFilter == "gaussian" ? tf::kPixelFilterGaussian : tf::kPixelFilterBox;
   options.settings.emulation = (options.emulateLavapipe ? tf::kEmulateLavapipe : 0) |
                                (options.mipFractionBits << tf::kEmulateFractionShift);
   if (!parseDerivMode(options.settings.derivMode, options.derivs, error)) {

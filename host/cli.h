@@ -18,6 +18,7 @@ struct CommonOptions {
   bool affine = false;         // --affine: force affine uv
   bool emulateLavapipe = false;// --emulate-lavapipe
   int mipFractionBits = 0;     // --mip-fraction-bits
+  std::string pixelFilter = "box"; // --pixel-filter box|gaussian
 };
 
 /// Loads the scene and applies size / affine overrides. Prints "file:line: message" on error.

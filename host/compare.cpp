@@ -150,6 +150,7 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
           {"device", deviceDescription(*renderer.device)},
           {"reference", "supersample"},
           {"spp", s.spp},
+          {"pixel_filter", c.common.pixelFilter},
           {"reference_gpu_ms", referenceMs},
           {"derivs", c.common.derivs},
           {"max_aniso", s.maxAniso},

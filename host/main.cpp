@@ -17,6 +17,8 @@ static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--width", o.width, "image width (default: the scene's)")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", o.height, "image height (default: the scene's)")->check(CLI::Range(1, 16384));
   cmd->add_option("--spp", o.settings.spp, "supersample: N x N samples per pixel (default 16)")->check(CLI::Range(1, 64));
+  cmd->add_option("--pixel-filter", o.pixelFilter, "supersample's pixel filter: box (default) or gaussian (radius 1.5, sigma 0.5)")
+      ->check(CLI::IsMember({"box", "gaussian"}));
   cmd->add_option("--max-aniso", o.settings.maxAniso, "ewa / ewa-approx eccentricity clamp (default 16)")
       ->check(CLI::Range(1.0f, 64.0f));
   cmd->add_option("--lod-bias", o.settings.lodBias, "LOD bias added to D (sampler mipLodBias for hw-*)")

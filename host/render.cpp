@@ -315,6 +315,7 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   pc.maxAniso = s.maxAniso;
   pc.ripmapBase = glm::ivec2(r.ripmapBaseX, r.ripmapBaseY);
   pc.spp = s.spp;
+  pc.pixelFilter = s.pixelFilter;
   pc.affineUv = s.affineUv ? 1 : 0;
   pc.costFilter = s.costOf >= 0 ? s.costOf : filter.costOf;
   return pc;

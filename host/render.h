@@ -14,6 +14,7 @@ struct RenderSettings {
   float maxAniso = 16.0f;   // --max-aniso: eccentricity clamp of ewa / ewa-approx
   int derivMode = 0;        // kDerivsFine or kDerivsCoarse (--derivs)
   int spp = 16;             // supersample: spp x spp samples per pixel (--spp)
+  int pixelFilter = 0;      // supersample: kPixelFilterBox or kPixelFilterGaussian (--pixel-filter)
   bool affineUv = false;    // interpolate uv affinely (the classic error), scene or --affine
   int emulation = 0;        // kEmulate* bits: --emulate-lavapipe, --mip-fraction-bits
   int costOf = -1;          // debug-cost: kFilter* whose cost is shown; -1: the filter's default

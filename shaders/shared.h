@@ -40,6 +40,10 @@ TF_CONST kEmulateLavapipe = 1;          // bit 0: lavapipe's piecewise-linear lo
                                         //        and lavapipe's own EWA for ewa (aniso)
 TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction truncated to N bits
 
+// Pixel filters of the supersampled reference (--pixel-filter).
+TF_CONST kPixelFilterBox = 0;      // the pixel's square, uniform weights (default)
+TF_CONST kPixelFilterGaussian = 1; // radius 1.5 px, sigma 0.5 px, minus its value at the radius
+
 // Filter ids (constant_id = 0).
 TF_CONST kFilterHardware = 0;   // hw-*: texture() through the sampler the host configured
 TF_CONST kFilterNearest = 1;
@@ -68,6 +72,7 @@ layout(push_constant) uniform PushConstants {
   float maxAniso;     // anisotropy clamp for ewa / ewa-approx (--max-aniso)
   ivec2 ripmapBase;   // level (0,0) size of the ripmap atlas
   int spp;            // supersample: spp x spp samples per pixel
+  int pixelFilter;    // supersample: kPixelFilter*
   int affineUv;       // 1: interpolate uv affinely in screen space (noperspective) to show the error
   int costFilter;     // debug-cost: which filter's cost is shown (a kFilter* id)
 #ifdef __cplusplus

@@ -1,6 +1,6 @@
 #version 460
 // supersample.frag — the ground truth. N x N stratified (jittered) samples per pixel, box pixel
-// filter; each sample evaluates level 0 with bilinear reconstruction at the exact uv of its own
+// filter by default (--pixel-filter gaussian: gaussianWeight below); each sample evaluates level 0 with bilinear reconstruction at the exact uv of its own
 // sub-pixel position. That uv comes from perspective-correct barycentrics of this pixel's triangle
 // at the sample, not from uv + derivatives * offset, so it stays exact toward the horizon.
 #extension GL_GOOGLE_include_directive : require
@@ -30,6 +30,16 @@ vec2 jitter(uvec2 pixel, uint sampleIndex) {
   return vec2(float(h & 0xffffu), float(h >> 16u)) / 65536.0;
 }
 
+// The Gaussian pixel filter (pbrt's form): exp(-d^2 / (2 sigma^2)) minus its value at the
+// radius, so it falls to 0 there; sigma 0.5 px, radius 1.5 px. Samples beyond the pixel's own
+// square use the same triangle's plane (exact for planes and quads; slightly off at silhouettes).
+const float kGaussianSigma = 0.5;
+const float kGaussianRadius = 1.5;
+float gaussianWeight(float d) {
+  float k = -0.5 / (kGaussianSigma * kGaussianSigma);
+  return max(exp(k * d * d) - exp(k * kGaussianRadius * kGaussianRadius), 0.0);
+}
+
 void main() {
   uint base = vTriangle * 3u;
   vec4 c0 = pc.viewProj * vec4(sceneVertices[base + 0u].position, 1.0);
@@ -39,23 +49,32 @@ void main() {
   mat3 toBary = clipToBarycentric(c0, c1, c2);
 
   int n = max(pc.spp, 1);
+  // The strata tile the filter's support: the pixel's square for the box, the square of radius
+  // 1.5 px around the pixel centre for the Gaussian (whose weight is 0 beyond that radius).
+  bool gaussian = pc.pixelFilter == kPixelFilterGaussian;
+  float radius = gaussian ? kGaussianRadius : 0.5;
   vec2 pixelOrigin = floor(gl_FragCoord.xy);
+  vec2 centre = pixelOrigin + 0.5;
   uvec2 pixel = uvec2(pixelOrigin);
   vec4 sum = vec4(0.0);
-  float count = 0.0;
+  float count = 0.0; // sum of weights
+  float samples = 0.0;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
-      vec2 p = pixelOrigin + (vec2(i, j) + jitter(pixel, uint(j * n + i))) / float(n);
-      vec2 ndc = p / pc.viewport * 2.0 - 1.0;
+      vec2 offset = ((vec2(i, j) + jitter(pixel, uint(j * n + i))) / float(n) * 2.0 - 1.0) * radius;
+      float weight = gaussian ? gaussianWeight(length(offset)) : 1.0;
+      if (!(weight > 0.0)) continue;
+      vec2 ndc = (centre + offset) / pc.viewport * 2.0 - 1.0;
       vec3 lambda = toBary * vec3(ndc, 1.0);
       float total = lambda.x + lambda.y + lambda.z;
       // A sample whose ray misses the triangle's plane in front of the eye has no texture here.
       if (!(total > 0.0)) continue;
       vec2 uv = tf_interpolate(lambda / total, uv0, uv1, uv2);
-      sum += textureLod(sceneTexture, uv, 0.0);
-      count += 1.0;
+      sum += weight * textureLod(sceneTexture, uv, 0.0);
+      count += weight;
+      samples += 1.0;
     }
   }
   outColor = count > 0.0 ? sum / count : textureLod(sceneTexture, vUv, 0.0);
-  outStats = vec2(count * 4.0, kNoLod);
+  outStats = vec2(samples * 4.0, kNoLod); // bilinear taps: 4 texels each
 }

@@ -25,7 +25,7 @@ set(texfilter_gpu_groups
   "gpu.determinism|Gpu.RendersAreBitIdentical|gpu,determinism"
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
-  "gpu.quality|Gpu.SupersampleConverges:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality")
+  "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality")
 foreach(group ${texfilter_gpu_groups})
   string(REPLACE "|" ";" parts "${group}")
   list(GET parts 0 name)

@@ -9,6 +9,7 @@
 #include "metrics.h"
 #include "render.h"
 #include "scene.h"
+#include "shared.h"
 #include "testkit.h"
 #include "textures.h"
 
@@ -498,6 +499,29 @@ TEST_F(Gpu, SupersampleConverges) {
   std::printf("[converge] rmse(16x16, 8x8) = %.5f, rmse(32x32, 16x16) = %.5f\n", d8to16, d16to32);
   EXPECT_LT(d16to32, d8to16);
   EXPECT_GT(d8to16, 0.0); // the strata really differ
+}
+
+// --pixel-filter gaussian (radius 1.5 px, sigma 0.5 px) is a wider, smoother pixel filter than the
+// box: its reference has less total variation (sum of |differences| between neighbours).
+TEST_F(Gpu, GaussianReferenceIsSmootherThanBox) {
+  Scene scene = loadOrDie(sourcePath("scenes/plane.toml"));
+  Render r(scene, 160, 90);
+  auto variation = [](const ImageF& image) {
+    double sum = 0.0;
+    for (int y = 0; y + 1 < image.height; ++y)
+      for (int x = 0; x + 1 < image.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          sum += std::fabs(image.at(x + 1, y)[c] - image.at(x, y)[c]) + std::fabs(image.at(x, y + 1)[c] - image.at(x, y)[c]);
+    return sum;
+  };
+  RenderSettings settings;
+  settings.spp = 16;
+  double box = variation(r.run("supersample", settings).color);
+  settings.pixelFilter = tf::kPixelFilterGaussian;
+  ImageF gaussian = r.run("supersample", settings).color;
+  EXPECT_EQ(countNonFinite(gaussian), 0u);
+  std::printf("[pixel filter] total variation: box %.1f, gaussian %.1f\n", box, variation(gaussian));
+  EXPECT_LT(variation(gaussian), 0.9 * box);
 }
 
 // ewa beats hw-trilinear and is at least as close to the truth as lavapipe's own anisotropic
