@@ -55,6 +55,29 @@ static const char* familyShader(FilterFamily family) {
   return "";
 }
 
+/// A pool for `sets` descriptor sets of the harness layout (2 combined image samplers, 1 buffer).
+static VkDescriptorPool createDescriptorPool(const Device& device, uint32_t sets) {
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * sets},
+                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets}};
+  VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolInfo.maxSets = sets;
+  poolInfo.poolSizeCount = 2;
+  poolInfo.pPoolSizes = sizes;
+  VkDescriptorPool pool;
+  VK_CHECK(vkCreateDescriptorPool(device.device, &poolInfo, nullptr, &pool));
+  return pool;
+}
+
+static VkDescriptorSet allocateDescriptorSet(const Renderer& r, VkDescriptorPool pool) {
+  VkDescriptorSetAllocateInfo alloc = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &r.setLayout;
+  VkDescriptorSet set;
+  VK_CHECK(vkAllocateDescriptorSets(r.device->device, &alloc, &set));
+  return set;
+}
+
 static void createLayouts(Renderer& r) {
   VkDescriptorSetLayoutBinding bindings[3] = {};
   bindings[0] = {uint32_t(tf::kBindingTexture), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
@@ -74,17 +97,8 @@ static void createLayouts(Renderer& r) {
   layoutInfo.pPushConstantRanges = &range;
   VK_CHECK(vkCreatePipelineLayout(r.device->device, &layoutInfo, nullptr, &r.pipelineLayout));
 
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-  VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  poolInfo.maxSets = 1;
-  poolInfo.poolSizeCount = 2;
-  poolInfo.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(r.device->device, &poolInfo, nullptr, &r.descriptorPool));
-  VkDescriptorSetAllocateInfo alloc = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = r.descriptorPool;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &r.setLayout;
-  VK_CHECK(vkAllocateDescriptorSets(r.device->device, &alloc, &r.descriptorSet));
+  r.descriptorPool = createDescriptorPool(*r.device, 1);
+  r.descriptorSet = allocateDescriptorSet(r, r.descriptorPool);
 }
 
 /// The specialization constants of harness.glsl (constant_id 0..3).
@@ -486,21 +500,8 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
 static VkDescriptorSet drawSet(Renderer& r, const FilterInfo& filter) {
   auto found = r.drawSets.find(filter.name);
   if (found != r.drawSets.end()) return found->second;
-  if (!r.drawSetPool) {
-    uint32_t sets = uint32_t(allFilters().size());
-    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * sets}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets}};
-    VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = sets;
-    poolInfo.poolSizeCount = 2;
-    poolInfo.pPoolSizes = sizes;
-    VK_CHECK(vkCreateDescriptorPool(r.device->device, &poolInfo, nullptr, &r.drawSetPool));
-  }
-  VkDescriptorSetAllocateInfo alloc = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = r.drawSetPool;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &r.setLayout;
-  VkDescriptorSet set;
-  VK_CHECK(vkAllocateDescriptorSets(r.device->device, &alloc, &set));
+  if (!r.drawSetPool) r.drawSetPool = createDescriptorPool(*r.device, uint32_t(allFilters().size()));
+  VkDescriptorSet set = allocateDescriptorSet(r, r.drawSetPool);
   r.drawSets[filter.name] = set;
   return set;
 }
