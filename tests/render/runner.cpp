@@ -49,9 +49,9 @@ namespace {
 constexpr int kExitSkip = 77;
 
 struct CheckSpec {
-  std::string kind;   // lod | miplevel | color | reference-bilinear | reference-nearest
+  std::string kind;   // lod | miplevel | miplevel-blend | color | reference-bilinear | reference-nearest
   std::string filter;
-  double value = 0.0; // lod
+  double value = 0.0; // lod; miplevel-blend: the fractional level
   int level = 0;      // miplevel
   glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
   double eps = 1e-4;
@@ -199,9 +199,10 @@ bool loadCase(CaseSpec& c, const fs::path& dir, std::string& error) {
           for (int i = 0; i < 3; ++i) s.color[i] = float((*a)[size_t(i)].value_or(0.0));
         } else return caseError(error, file, node, "unknown check key '" + k + "'");
       }
-      static const char* kinds[] = {"lod", "miplevel", "color", "reference-bilinear", "reference-nearest"};
+      static const char* kinds[] = {"lod", "miplevel", "miplevel-blend", "color", "reference-bilinear", "reference-nearest"};
       if (std::find(std::begin(kinds), std::end(kinds), s.kind) == std::end(kinds))
-        return caseError(error, file, n, "check kind: expected lod, miplevel, color, reference-bilinear or reference-nearest");
+        return caseError(error, file, n,
+                         "check kind: expected lod, miplevel, miplevel-blend, color, reference-bilinear or reference-nearest");
       if (s.filter.empty()) return caseError(error, file, n, "check: filter missing");
       c.checks.push_back(s);
     }
@@ -328,8 +329,14 @@ struct Runner {
         double err = 0.0;
         if (c.kind == "lod") {
           err = std::abs(double(out->stats.at(x, y).y) - c.value);
-        } else if (c.kind == "miplevel" || c.kind == "color") {
+        } else if (c.kind == "miplevel" || c.kind == "miplevel-blend" || c.kind == "color") {
           glm::vec4 want = c.kind == "color" ? c.color : quantizeTexel(miplevelColor(c.level), texture.format);
+          if (c.kind == "miplevel-blend") { // levels floor(value) and floor(value) + 1, lerped by the fraction
+            int l0 = int(std::floor(c.value));
+            float f = float(c.value - l0);
+            want = glm::mix(quantizeTexel(miplevelColor(l0), texture.format),
+                            quantizeTexel(miplevelColor(l0 + 1), texture.format), f);
+          }
           glm::vec4 d = glm::abs(color.at(x, y) - want);
           err = std::max({d.r, d.g, d.b});
         } else { // reference-*: against the CPU reference at the exact uv of the pixel centre
