@@ -87,11 +87,8 @@ static std::string subtitle(const FilterResult& r) {
 
 /// The heat maps' colour scale as a tile: error 0 on the left to kHeatMapScaleMax on the right.
 static ImageF heatMapLegend(int width, int height) {
-  ImageF ramp, zero;
-  ramp.width = zero.width = width;
-  ramp.height = zero.height = height;
-  zero.pixels.assign(size_t(width) * height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-  ramp.pixels = zero.pixels;
+  ImageF zero = makeImage(width, height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  ImageF ramp = zero;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) ramp.at(x, y) = glm::vec4(glm::vec3(kHeatMapScaleMax * float(x) / float(width - 1)), 1.0f);
   return errorHeatMap(ramp, zero);

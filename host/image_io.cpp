@@ -133,9 +133,7 @@ bool readImage(ImageF& image, const std::string& path, std::string& error) {
   in->close();
 
   const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 2 || nc >= 4 ? nc - 1 : -1);
-  image.width = w;
-  image.height = h;
-  image.pixels.assign(size_t(w) * h, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  image = makeImage(w, h, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     const float* p = &data[i * nc];
     glm::vec4 v(0.0f, 0.0f, 0.0f, 1.0f);

@@ -95,10 +95,7 @@ DiffStats diffImages(const ImageF& result, const ImageF& reference, const DiffTo
 ImageF errorHeatMap(const ImageF& a, const ImageF& b, float scaleMax) {
   assert(a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size());
   assert(scaleMax > 0.0f);
-  ImageF out;
-  out.width = a.width;
-  out.height = a.height;
-  out.pixels.assign(a.pixels.size(), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  ImageF out = makeImage(a.width, a.height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   if (a.pixels.empty()) return out;
 
   // Normalised error t = clamp(e / scaleMax, 0, 1) in a one-channel image.
@@ -120,10 +117,7 @@ ImageF errorHeatMap(const ImageF& a, const ImageF& b, float scaleMax) {
 
 ImageF absDiffImage(const ImageF& a, const ImageF& b) {
   assert(a.width == b.width && a.height == b.height && a.pixels.size() == b.pixels.size());
-  ImageF out;
-  out.width = a.width;
-  out.height = a.height;
-  out.pixels.resize(a.pixels.size());
+  ImageF out = makeImage(a.width, a.height, glm::vec4(0.0f));
   for (size_t i = 0; i < a.pixels.size(); ++i)
     out.pixels[i] = glm::vec4(kAbsDiffScale * glm::abs(glm::vec3(a.pixels[i]) - glm::vec3(b.pixels[i])), 1.0f);
   return out;

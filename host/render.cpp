@@ -277,8 +277,7 @@ bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, 
   if (withRipmap) {
     ripmap = buildRipmap(texture.levels[0]);
   } else { // a 1x1 stand-in keeps the descriptor set valid
-    ripmap.atlas.width = ripmap.atlas.height = 1;
-    ripmap.atlas.pixels.assign(1, glm::vec4(0.0f));
+    ripmap.atlas = makeImage(1, 1, glm::vec4(0.0f));
   }
   if (uint32_t(ripmap.atlas.width) > maxDim || uint32_t(ripmap.atlas.height) > maxDim) {
     error = scene.texture.path + ": texture too large for this device (ripmap atlas " + std::to_string(ripmap.atlas.width) +

@@ -7,6 +7,14 @@
 #include <cassert>
 #include <cmath>
 
+ImageF makeImage(int width, int height, glm::vec4 fill) {
+  ImageF image;
+  image.width = width;
+  image.height = height;
+  image.pixels.assign(size_t(width) * size_t(height), fill);
+  return image;
+}
+
 namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
@@ -30,14 +38,6 @@ float srgbCode(int code) { return srgbToLinear(float(code) / 255.0f); }
 float quantizeSrgb8(float linear) {
   float code = std::round(std::clamp(linearToSrgb(linear), 0.0f, 1.0f) * 255.0f);
   return srgbToLinear(code / 255.0f);
-}
-
-ImageF makeImage(int width, int height, glm::vec4 fill) {
-  ImageF image;
-  image.width = width;
-  image.height = height;
-  image.pixels.assign(size_t(width) * size_t(height), fill);
-  return image;
 }
 
 // One source texel's share of a destination texel.

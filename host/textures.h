@@ -39,6 +39,9 @@ struct Ripmap {
 };
 
 /// sRGB transfer functions (IEC 61966-2-1), on one channel: encoded <-> linear.
+/// A width x height image filled with one value.
+ImageF makeImage(int width, int height, glm::vec4 fill);
+
 float srgbToLinear(float c);
 float linearToSrgb(float c);
 

@@ -17,17 +17,9 @@
 
 namespace {
 
-ImageF solid(int w, int h, glm::vec4 v) {
-  ImageF img;
-  img.width = w;
-  img.height = h;
-  img.pixels.assign(size_t(w) * h, v);
-  return img;
-}
-
 // A deterministic image with varied values in [0, 1].
 ImageF pattern(int w, int h) {
-  ImageF img = solid(w, h, glm::vec4(0.0f));
+  ImageF img = makeImage(w, h, glm::vec4(0.0f));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       img.at(x, y) = glm::vec4(float(x) / float(w - 1), float(y) / float(h - 1),
@@ -70,8 +62,8 @@ TEST(Metrics, IdenticalImages) {
 
 TEST(Metrics, ConstantOffset) {
   // 0.1 everywhere on RGB: rmse = max = p99 = mean = 0.1, psnr = 20*log10(1/0.1) = 20 dB.
-  const ImageF a = solid(64, 32, glm::vec4(0.3f, 0.5f, 0.7f, 1.0f));
-  const ImageF b = solid(64, 32, glm::vec4(0.4f, 0.6f, 0.8f, 1.0f));
+  const ImageF a = makeImage(64, 32, glm::vec4(0.3f, 0.5f, 0.7f, 1.0f));
+  const ImageF b = makeImage(64, 32, glm::vec4(0.4f, 0.6f, 0.8f, 1.0f));
   const ImageMetrics m = compareImages(a, b);
   EXPECT_NEAR(m.rmse, 0.1, 1e-6);
   EXPECT_NEAR(m.psnr, 20.0, 1e-4);
@@ -81,8 +73,8 @@ TEST(Metrics, ConstantOffset) {
 }
 
 TEST(Metrics, AlphaIgnored) {
-  const ImageF a = solid(8, 8, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-  const ImageF b = solid(8, 8, glm::vec4(0.5f, 0.5f, 0.5f, 0.0f));
+  const ImageF a = makeImage(8, 8, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  const ImageF b = makeImage(8, 8, glm::vec4(0.5f, 0.5f, 0.5f, 0.0f));
   const ImageMetrics m = compareImages(a, b);
   EXPECT_EQ(m.rmse, 0.0);
   EXPECT_EQ(m.max, 0.0);
@@ -90,8 +82,8 @@ TEST(Metrics, AlphaIgnored) {
 
 TEST(Metrics, PsnrPeakAboveOne) {
   // OIIO's peak is max(1, largest value): values 2.0 vs 2.1 give 20*log10(2.1/0.1).
-  const ImageF a = solid(4, 4, glm::vec4(2.0f, 2.0f, 2.0f, 1.0f));
-  const ImageF b = solid(4, 4, glm::vec4(2.1f, 2.1f, 2.1f, 1.0f));
+  const ImageF a = makeImage(4, 4, glm::vec4(2.0f, 2.0f, 2.0f, 1.0f));
+  const ImageF b = makeImage(4, 4, glm::vec4(2.1f, 2.1f, 2.1f, 1.0f));
   EXPECT_NEAR(compareImages(a, b).psnr, 20.0 * std::log10(2.1 / 0.1), 1e-3);
 }
 
@@ -99,7 +91,7 @@ TEST(Metrics, P99NearestRank) {
   // 100 x 100 = 10000 pixels. Nearest rank: p99 = sorted[ceil(0.99 * 10000) - 1] = sorted[9899].
   // (a) exactly 1% (100 pixels) with error 1: sorted[9900..9999] = 1, sorted[9899] = 0 -> p99 = 0.
   // (b) 101 pixels with error 1: sorted[9899..9999] = 1 -> p99 = 1.
-  const ImageF a = solid(100, 100, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  const ImageF a = makeImage(100, 100, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   ImageF b = a;
   for (int i = 0; i < 100; ++i) b.pixels[size_t(i) * 97].g = 1.0f; // error in one channel suffices
   ImageMetrics m = compareImages(a, b);
@@ -113,14 +105,14 @@ TEST(Metrics, P99NearestRank) {
 
 TEST(Metrics, P99Ramp) {
   // 200 pixels with errors 0.005 * i (i = 0..199): rank ceil(0.99 * 200) = 198 -> error 0.005 * 197.
-  ImageF a = solid(200, 1, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  ImageF a = makeImage(200, 1, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   ImageF b = a;
   for (int i = 0; i < 200; ++i) b.pixels[size_t(i)].r = 0.005f * float(i);
   EXPECT_NEAR(compareImages(a, b).p99, 0.005 * 197, 1e-6);
 }
 
 TEST(Metrics, NonFiniteCounted) {
-  ImageF a = solid(10, 10, glm::vec4(0.5f));
+  ImageF a = makeImage(10, 10, glm::vec4(0.5f));
   ImageF b = a;
   b.pixels[3].r = std::numeric_limits<float>::quiet_NaN();
   b.pixels[7].g = std::numeric_limits<float>::infinity();
@@ -144,14 +136,14 @@ TEST(MetricsDiff, IdenticalPasses) {
 TEST(MetricsDiff, ExactlyAtFailThresholdPasses) {
   // Differences of exactly `fail` (0 vs the float 0.004f) do not count as failing pixels.
   const DiffTolerance tol;
-  const ImageF a = solid(100, 100, glm::vec4(0.0f));
-  const ImageF b = solid(100, 100, glm::vec4(tol.fail));
+  const ImageF a = makeImage(100, 100, glm::vec4(0.0f));
+  const ImageF b = makeImage(100, 100, glm::vec4(tol.fail));
   DiffStats s = diffImages(b, a, tol);
   EXPECT_TRUE(s.pass);
   EXPECT_EQ(s.failCount, 0u);
   EXPECT_NEAR(s.maxError, tol.fail, 1e-9);
   // Just above: every pixel fails.
-  const ImageF c = solid(100, 100, glm::vec4(std::nextafter(tol.fail, 1.0f)));
+  const ImageF c = makeImage(100, 100, glm::vec4(std::nextafter(tol.fail, 1.0f)));
   s = diffImages(c, a, tol);
   EXPECT_FALSE(s.pass);
   EXPECT_EQ(s.failCount, 10000u);
@@ -161,7 +153,7 @@ TEST(MetricsDiff, ExactlyAtFailThresholdPasses) {
 TEST(MetricsDiff, FailPercentEdge) {
   // 10000 pixels, failPercent 0.02% -> 2 failing pixels allowed (below hardfail), 3 not.
   const DiffTolerance tol;
-  const ImageF ref = solid(100, 100, glm::vec4(0.0f));
+  const ImageF ref = makeImage(100, 100, glm::vec4(0.0f));
   ImageF res = ref;
   res.pixels[10].r = 0.01f; // > fail, < hardfail
   res.pixels[20].a = 0.01f; // alpha counts too, as in idiff
@@ -178,7 +170,7 @@ TEST(MetricsDiff, FailPercentEdge) {
 TEST(MetricsDiff, HardFailEdge) {
   // One pixel exactly at hardfail passes (1 of 10000 = 0.01% <= 0.02%); just above fails.
   const DiffTolerance tol;
-  const ImageF ref = solid(100, 100, glm::vec4(0.0f));
+  const ImageF ref = makeImage(100, 100, glm::vec4(0.0f));
   ImageF res = ref;
   res.pixels[5].g = tol.hardFail;
   DiffStats s = diffImages(res, ref, tol);
@@ -190,11 +182,11 @@ TEST(MetricsDiff, HardFailEdge) {
 }
 
 TEST(MetricsDiff, NanAndSizeMismatchFail) {
-  const ImageF ref = solid(10, 10, glm::vec4(0.0f));
+  const ImageF ref = makeImage(10, 10, glm::vec4(0.0f));
   ImageF res = ref;
   res.pixels[0].r = std::numeric_limits<float>::quiet_NaN();
   EXPECT_FALSE(diffImages(res, ref).pass);
-  EXPECT_FALSE(diffImages(solid(10, 11, glm::vec4(0.0f)), ref).pass);
+  EXPECT_FALSE(diffImages(makeImage(10, 11, glm::vec4(0.0f)), ref).pass);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -221,7 +213,7 @@ TEST(MetricsHeatMap, ZeroErrorIsFirstColour) {
 
 TEST(MetricsHeatMap, FixedScaleSaturates) {
   // Errors at and above kHeatMapScaleMax map to the last colour; half the scale is in between.
-  const ImageF a = solid(3, 1, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  const ImageF a = makeImage(3, 1, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   ImageF b = a;
   b.pixels[0].r = kHeatMapScaleMax;
   b.pixels[1].r = 4.0f * kHeatMapScaleMax;
@@ -236,8 +228,8 @@ TEST(MetricsHeatMap, FixedScaleSaturates) {
 }
 
 TEST(MetricsHeatMap, AbsDiffScaled) {
-  const ImageF a = solid(2, 2, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
-  const ImageF b = solid(2, 2, glm::vec4(0.4f, 0.5f, 0.55f, 0.0f));
+  const ImageF a = makeImage(2, 2, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  const ImageF b = makeImage(2, 2, glm::vec4(0.4f, 0.5f, 0.55f, 0.0f));
   const ImageF d = absDiffImage(a, b);
   EXPECT_NEAR(d.pixels[0].r, kAbsDiffScale * 0.1f, 1e-5);
   EXPECT_NEAR(d.pixels[0].g, 0.0f, 1e-7);
@@ -270,7 +262,7 @@ TEST(ImageIo, PngIsSrgbEncoded) {
   const auto dir = tempDir("srgb");
   const std::string path = (dir / "grey.png").string();
   std::string error;
-  ASSERT_TRUE(writeImage(solid(2, 2, glm::vec4(0.215861f, 0.0f, 1.0f, 0.5f)), path, error)) << error;
+  ASSERT_TRUE(writeImage(makeImage(2, 2, glm::vec4(0.215861f, 0.0f, 1.0f, 0.5f)), path, error)) << error;
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   OIIO::ImageBuf raw(path, 0, 0, nullptr, &config);
@@ -305,8 +297,8 @@ TEST(ImageIo, OverwriteReplaces) {
   const auto dir = tempDir("overwrite");
   const std::string path = (dir / "img.png").string();
   std::string error;
-  ASSERT_TRUE(writeImage(solid(4, 4, glm::vec4(0.0f)), path, error)) << error;
-  ASSERT_TRUE(writeImage(solid(6, 5, glm::vec4(1.0f)), path, error)) << error;
+  ASSERT_TRUE(writeImage(makeImage(4, 4, glm::vec4(0.0f)), path, error)) << error;
+  ASSERT_TRUE(writeImage(makeImage(6, 5, glm::vec4(1.0f)), path, error)) << error;
   ImageF b;
   ASSERT_TRUE(readImage(b, path, error)) << error;
   EXPECT_EQ(b.width, 6);
@@ -316,7 +308,7 @@ TEST(ImageIo, OverwriteReplaces) {
 
 TEST(ImageIo, UnwritableDirFails) {
   const auto dir = tempDir("unwritable");
-  const ImageF a = solid(4, 4, glm::vec4(0.5f));
+  const ImageF a = makeImage(4, 4, glm::vec4(0.5f));
   std::string error;
   // A folder that does not exist.
   const std::string missing = (dir / "no-such-dir" / "img.png").string();
@@ -335,9 +327,9 @@ TEST(ImageIo, UnwritableDirFails) {
 TEST(ImageIo, UnknownExtensionFails) {
   const auto dir = tempDir("ext");
   std::string error;
-  EXPECT_FALSE(writeImage(solid(4, 4, glm::vec4(0.5f)), (dir / "img.jpg").string(), error));
+  EXPECT_FALSE(writeImage(makeImage(4, 4, glm::vec4(0.5f)), (dir / "img.jpg").string(), error));
   EXPECT_NE(error.find(".jpg"), std::string::npos) << error;
-  EXPECT_FALSE(writeImage(solid(4, 4, glm::vec4(0.5f)), (dir / "img").string(), error));
+  EXPECT_FALSE(writeImage(makeImage(4, 4, glm::vec4(0.5f)), (dir / "img").string(), error));
   EXPECT_EQ(fileCount(dir), 0u);
   std::filesystem::remove_all(dir);
 }
@@ -351,7 +343,7 @@ TEST(ImageIo, ReadMissingFails) {
 
 // ---------------------------------------------------------------------------------------------
 TEST(Sheet, SizeAndLabels) {
-  const ImageF ref = solid(160, 90, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
+  const ImageF ref = makeImage(160, 90, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
   const ImageF other = pattern(160, 90);
   const std::vector<SheetTile> tiles = {
       {&ref, "supersample", "reference"},

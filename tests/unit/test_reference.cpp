@@ -13,27 +13,16 @@ const glm::vec2 kTex(kSize, kSize);
 
 // A w x h image whose texel (x, y) holds (x, y, x + 10 y, 1).
 ImageF makeRamp(int w, int h) {
-  ImageF image;
-  image.width = w;
-  image.height = h;
-  image.pixels.resize(size_t(w) * h);
+  ImageF image = makeImage(w, h, glm::vec4(0.0f));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) image.at(x, y) = glm::vec4(float(x), float(y), float(x + 10 * y), 1.0f);
-  return image;
-}
-
-ImageF makeSolid(int w, int h, glm::vec4 c) {
-  ImageF image;
-  image.width = w;
-  image.height = h;
-  image.pixels.assign(size_t(w) * h, c);
   return image;
 }
 
 // A mip chain of solid levels: level k has the value k in every channel.
 std::vector<ImageF> makeSolidChain(int size) {
   std::vector<ImageF> levels;
-  for (int k = 0; size >> k >= 1; ++k) levels.push_back(makeSolid(size >> k, size >> k, glm::vec4(float(k))));
+  for (int k = 0; size >> k >= 1; ++k) levels.push_back(makeImage(size >> k, size >> k, glm::vec4(float(k))));
   return levels;
 }
 

@@ -16,10 +16,7 @@ bool finite(glm::vec4 v) {
 std::vector<ImageF> constantChain(int size, glm::vec4 value) {
   std::vector<ImageF> levels;
   for (int s = size; s >= 1; s /= 2) {
-    ImageF level;
-    level.width = level.height = s;
-    level.pixels.assign(size_t(s) * s, value);
-    levels.push_back(level);
+    levels.push_back(makeImage(s, s, value));
   }
   return levels;
 }
