@@ -175,9 +175,9 @@ glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 d
                     float maxAniso, WrapMode wrap, EwaStats* stats) {
   assert(!levels.empty());
   uv = reduceUv(uv, wrap);
-  // Convert the derivatives to texels of level 0
+  // Convert the derivatives to texels of level 0: the image of the radius-kEwaRadius circle
   const glm::vec2 base(levels[0].width, levels[0].height);
-  glm::vec2 jx = duvDx * base, jy = duvDy * base;
+  glm::vec2 jx = duvDx * base * kEwaRadius, jy = duvDy * base * kEwaRadius;
   sanitize(jx, jy);
 
   // Compute EWA ellipse axes, clamp ellipse eccentricity

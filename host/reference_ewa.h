@@ -44,6 +44,7 @@ struct EwaStats {
 };
 
 static constexpr float kEwaAlpha = 2.0f;    // TF_EWA_ALPHA
+static constexpr float kEwaRadius = 0.70f;  // TF_EWA_RADIUS: screen-space radius (px) of the footprint circle
 static constexpr int kEwaMaxTexels = 512;   // TF_EWA_MAX_TEXELS: cap on texels per pixel
 
 /// Heckbert's coefficients of two derivative vectors in texels, with the +1 reconstruction term
