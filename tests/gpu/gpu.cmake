@@ -26,6 +26,16 @@ set(texfilter_gpu_groups
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality")
+# gpu.other: every test that no group above names (a negative filter built from the list), so a
+# new TEST_F always runs somewhere; it runs none while the list covers them all.
+set(texfilter_gpu_listed)
+foreach(group ${texfilter_gpu_groups})
+  string(REPLACE "|" ";" parts "${group}")
+  list(GET parts 1 filter)
+  list(APPEND texfilter_gpu_listed ${filter})
+endforeach()
+list(JOIN texfilter_gpu_listed ":" texfilter_gpu_listed)
+list(APPEND texfilter_gpu_groups "gpu.other|-${texfilter_gpu_listed}|gpu")
 foreach(group ${texfilter_gpu_groups})
   string(REPLACE "|" ";" parts "${group}")
   list(GET parts 0 name)
@@ -33,5 +43,8 @@ foreach(group ${texfilter_gpu_groups})
   list(GET parts 2 labels)
   add_test(NAME ${name} COMMAND texfilter_gpu_tests --gtest_filter=${filter})
   string(REPLACE "," ";" labels "${labels}")
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 240)
+  # Without a usable device the Gpu tests GTEST_SKIP: CTest reports the group as skipped, not
+  # passed.
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 240
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
