@@ -6,4 +6,16 @@ tools/setup.sh
 tools/build.sh
 source tools/env.sh
 export TEXFILTER_VALIDATION=1
+# Without a usable Vulkan device (or without the validation layer) every GPU test would skip and
+# the run would still go green: fail here instead. (`ctest -L unit` needs no device.)
+device=()
+if [[ -n "${TEXFILTER_DEVICE:-}" ]]; then device=(--device "$TEXFILTER_DEVICE"); fi
+rc=0
+build/texfilter info "${device[@]}" >/dev/null || rc=$?
+if [[ $rc -ne 0 ]]; then
+  echo "test.sh: 'texfilter info' failed (exit $rc): no usable Vulkan device, or the validation" \
+       "layer is missing (Debian: mesa-vulkan-drivers, vulkan-validationlayers); the GPU tests" \
+       "cannot run. For the device-free tests only: ctest --preset unit" >&2
+  exit 1
+fi
 ctest --preset default -j2 "$@"
