@@ -26,7 +26,7 @@ for name in "${cases[@]}"; do
   echo "== $name"
   # Known-answer/twin failures are printed but do not stop the update (the references record what
   # the filters render now); a render failure or a validation message does.
-  if ! "$runner" "$dir" --update --out "build/tests/render/$name" | grep -E '^(CHANGED|NEW|FAIL|unchanged|case)'; then
+  if ! "$runner" "$dir" --update --out "build/tests/render/$name" | grep -E '^(CHANGED|NEW|FAIL|unchanged|case|SKIP:|NOTICE:|device:)'; then
     status=1
   fi
 done
