@@ -41,7 +41,7 @@
 namespace fs = std::filesystem;
 
 #ifndef TEXFILTER_SOURCE_DIR
-#define TEXFILTER_SOURCE_DIR "."
+#error TEXFILTER_SOURCE_DIR must name the source tree (scene paths are relative to it)
 #endif
 
 namespace {
@@ -65,6 +65,7 @@ struct TwinSpec {
   double psnrMin = -1.0;      // PSNR >= this (dB)
   double within = -1.0;       // with withinFraction: at least that fraction of pixels has a
   double withinFraction = -1.0; //   max-channel error <= within
+  bool report = false;        // report = true: no criterion, only printed (and checked finite)
 };
 
 struct CaseSpec {
@@ -225,9 +226,19 @@ bool loadCase(CaseSpec& c, const fs::path& dir, std::string& error) {
         else if (k == "psnr_min") s.psnrMin = node.value_or(-1.0);
         else if (k == "within") s.within = node.value_or(-1.0);
         else if (k == "within_fraction") s.withinFraction = node.value_or(-1.0);
-        else return caseError(error, file, node, "unknown twin key '" + k + "'");
+        else if (k == "report") {
+          if (!node.is_boolean()) return caseError(error, file, node, "report: expected true or false");
+          s.report = node.value_or(false);
+        } else return caseError(error, file, node, "unknown twin key '" + k + "'");
       }
       if (s.filter.empty() || s.against.empty()) return caseError(error, file, n, "twin: filter and against are required");
+      bool criterion = s.maxAbs >= 0.0 || s.psnrMin >= 0.0 || s.withinFraction >= 0.0;
+      if (!criterion && !s.report)
+        return caseError(error, file, n,
+                         "twin: no criterion (max_abs, psnr_min or within + within_fraction); "
+                         "say report = true for a twin that is only reported");
+      if (criterion && s.report)
+        return caseError(error, file, n, "twin: report = true and a criterion: a reported twin asserts nothing");
       auto desc = [](const std::string& f, const RenderSettings& r) {
         const FilterInfo* info = findFilter(f);
         return f + (info->manual ? (r.derivMode ? "(coarse)" : "(fine)") : "") + (r.emulation & tf::kEmulateLavapipe ? "(emulate-lavapipe)" : "") +
@@ -393,7 +404,7 @@ struct Runner {
     char msg[400];
     std::snprintf(msg, sizeof msg, "psnr %.2f dB, rmse %.6f, max %.6f (%.2f/255), p99 %.6f, %.4f%% of pixels within %.5f",
                   m.psnr, m.rmse, m.max, m.max * 255.0, m.p99, 100.0 * fraction, within);
-    if (ok) std::printf("ok   twin %s: %s\n", t.label.c_str(), msg);
+    if (ok) std::printf("%s twin %s: %s\n", t.report ? "report" : "ok  ", t.label.c_str(), msg);
     else fail("twin %s: %s", t.label, std::string(msg) + " -- FAILED:" + why);
   }
 
