@@ -97,8 +97,7 @@ static void createLayouts(Renderer& r) {
   layoutInfo.pPushConstantRanges = &range;
   VK_CHECK(vkCreatePipelineLayout(r.device->device, &layoutInfo, nullptr, &r.pipelineLayout));
 
-  r.descriptorPool = createDescriptorPool(*r.device, 1);
-  r.descriptorSet = allocateDescriptorSet(r, r.descriptorPool);
+  r.descriptorPool = createDescriptorPool(*r.device, uint32_t(allFilters().size()));
 }
 
 /// The specialization constants of harness.glsl (constant_id 0..3).
@@ -166,8 +165,11 @@ static VkPipeline createPipeline(Renderer& r, VkShaderModule vert, VkShaderModul
 
 static bool filterPipeline(Renderer& r, const FilterInfo& filter, const RenderSettings& s, VkPipeline& pipeline,
                            std::string& error) {
+  // Keyed by what the pipeline is made of (family shader + specialization constants), so filters
+  // that differ only in their sampler (the eight hw-*) share one pipeline.
   PipelineKey constants = {filter.shaderId, s.emulation, r.wrapMode, s.derivMode};
-  std::string key = std::string(filter.name) + "#" + std::to_string(s.emulation) + "#" + std::to_string(s.derivMode);
+  std::string key = std::string(familyShader(filter.family)) + "#" + std::to_string(filter.shaderId) + "#" +
+                    std::to_string(s.emulation) + "#" + std::to_string(s.derivMode);
   auto found = r.pipelines.find(key);
   if (found != r.pipelines.end()) { pipeline = found->second; return true; }
   VkShaderModule vert, frag;
@@ -195,24 +197,28 @@ static VkSampler createSampler(const Device& device, const SamplerConfig& config
 }
 
 static VkSampler filterSampler(Renderer& r, const FilterInfo& filter, float lodBias) {
-  std::string key = std::string(filter.name) + "@" + std::to_string(lodBias);
-  auto found = r.samplers.find(key);
-  if (found != r.samplers.end()) return found->second;
   // Only hw-* filters take the bias through the sampler; manual filters add it to their own D.
   float samplerBias = filter.family == FilterFamily::Hardware ? lodBias : 0.0f;
+  // Keyed by the sampler's state, so filters with the same config share one.
+  const SamplerConfig& c = filter.sampler;
+  std::string key = std::to_string(int(c.filter)) + "#" + std::to_string(int(c.mipmapMode)) + "#" +
+                    std::to_string(int(c.levelZeroOnly)) + "#" + std::to_string(c.anisotropy) + "#" +
+                    std::to_string(samplerBias);
+  auto found = r.samplers.find(key);
+  if (found != r.samplers.end()) return found->second;
   VkSampler sampler = createSampler(*r.device, filter.sampler, r.wrapMode, samplerBias, false);
   r.samplers[key] = sampler;
   return sampler;
 }
 
-static void writeDescriptors(Renderer& r, VkSampler sampler) {
+static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler sampler) {
   VkDescriptorImageInfo textureInfo = {sampler, r.texture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorImageInfo ripmapInfo = {r.ripmapSampler, r.ripmap.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorBufferInfo bufferInfo = {r.vertices.buffer, 0, VK_WHOLE_SIZE};
   VkWriteDescriptorSet writes[3] = {};
   for (VkWriteDescriptorSet& write : writes) {
     write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    write.dstSet = r.descriptorSet;
+    write.dstSet = set;
     write.descriptorCount = 1;
   }
   writes[0].dstBinding = tf::kBindingTexture;
@@ -225,6 +231,18 @@ static void writeDescriptors(Renderer& r, VkSampler sampler) {
   writes[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   writes[2].pBufferInfo = &bufferInfo;
   vkUpdateDescriptorSets(r.device->device, 3, writes, 0, nullptr);
+}
+
+/// This filter's descriptor set, (re)written when the sampler it needs is not the one it holds.
+static VkDescriptorSet filterDescriptorSet(Renderer& r, const FilterInfo& filter, float lodBias) {
+  Renderer::FilterSet& entry = r.filterSets[filter.name];
+  if (!entry.set) entry.set = allocateDescriptorSet(r, r.descriptorPool);
+  VkSampler sampler = filterSampler(r, filter, lodBias);
+  if (entry.sampler != sampler) {
+    writeDescriptors(r, entry.set, sampler);
+    entry.sampler = sampler;
+  }
+  return entry.set;
 }
 
 static void uploadScene(Renderer& r, const Scene& scene, const TextureData& texture, const Ripmap& ripmap) {
@@ -307,7 +325,6 @@ void destroyRenderer(Renderer& r) {
   vkDestroySampler(device, r.ripmapSampler, nullptr);
   if (r.queryPool) vkDestroyQueryPool(device, r.queryPool, nullptr);
   vkDestroyDescriptorPool(device, r.descriptorPool, nullptr);
-  if (r.drawSetPool) vkDestroyDescriptorPool(device, r.drawSetPool, nullptr);
   vkDestroyPipelineLayout(device, r.pipelineLayout, nullptr);
   vkDestroyDescriptorSetLayout(device, r.setLayout, nullptr);
   destroyImage(r.texture, *r.device);
@@ -375,10 +392,11 @@ static void recordDraw(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeli
 }
 
 /// One timed full-target frame (timestamps around the draw when the device has them).
-static void recordFrame(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeline, const PushConstants& pc, int frame) {
+static void recordFrame(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set,
+                        const PushConstants& pc, int frame) {
   VkRect2D all = {{0, 0}, {uint32_t(r.width), uint32_t(r.height)}};
   if (r.queryPool) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, r.queryPool, 2 * frame);
-  recordDraw(r, cmd, pipeline, r.descriptorSet, pc, all, true);
+  recordDraw(r, cmd, pipeline, set, pc, all, true);
   if (r.queryPool) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, r.queryPool, 2 * frame + 1);
 }
 
@@ -467,7 +485,7 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
   if (!checkFilterSupported(r, filter, settings, error)) return false;
   VkPipeline pipeline;
   if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
-  writeDescriptors(r, filterSampler(r, filter, settings.lodBias));
+  VkDescriptorSet set = filterDescriptorSet(r, filter, settings.lodBias);
 
   int frames = std::clamp(settings.frames, 1, kMaxFrames);
   PushConstants pc = pushConstants(r, filter, settings);
@@ -483,7 +501,7 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
       vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT, VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT, 0, 1, &barrier, 0,
                            nullptr, 0, nullptr);
     }
-    recordFrame(r, cmd, pipeline, pc, frame);
+    recordFrame(r, cmd, pipeline, set, pc, frame);
   }
   recordReadback(r, cmd);
   endOneTimeCommands(*r.device, cmd);
@@ -496,25 +514,13 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
 // ---------------------------------------------------------------------------------------------
 // The viewer's path: draws recorded into the caller's command buffer.
 
-static VkDescriptorSet drawSet(Renderer& r, const FilterInfo& filter) {
-  auto found = r.drawSets.find(filter.name);
-  if (found != r.drawSets.end()) return found->second;
-  if (!r.drawSetPool) r.drawSetPool = createDescriptorPool(*r.device, uint32_t(allFilters().size()));
-  VkDescriptorSet set = allocateDescriptorSet(r, r.drawSetPool);
-  r.drawSets[filter.name] = set;
-  return set;
-}
 
 bool recordFilterDraw(Renderer& r, VkCommandBuffer cmd, const FilterInfo& filter, const RenderSettings& settings,
                       VkRect2D area, bool clear, std::string& error) {
   if (!checkFilterSupported(r, filter, settings, error)) return false;
   VkPipeline pipeline;
   if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
-  // writeDescriptors writes r.descriptorSet: point it at this filter's set for the write.
-  VkDescriptorSet set = drawSet(r, filter);
-  std::swap(set, r.descriptorSet);
-  writeDescriptors(r, filterSampler(r, filter, settings.lodBias));
-  std::swap(set, r.descriptorSet);
+  VkDescriptorSet set = filterDescriptorSet(r, filter, settings.lodBias);
 
   recordDraw(r, cmd, pipeline, set, pushConstants(r, filter, settings), area, clear);
   return true;
@@ -524,8 +530,7 @@ void replaceShader(Renderer& r, const std::string& name, const std::vector<uint3
   VkDevice device = r.device->device;
   VK_CHECK(vkDeviceWaitIdle(device));
   for (auto it = r.pipelines.begin(); it != r.pipelines.end();) {
-    const FilterInfo* filter = findFilter(it->first.substr(0, it->first.find('#'))); // key: name#options
-    bool uses = name == "scene.vert" || (filter && name == familyShader(filter->family));
+    bool uses = name == "scene.vert" || it->first.rfind(name + "#", 0) == 0; // key: shader#constants
     if (uses) {
       vkDestroyPipeline(device, it->second, nullptr);
       it = r.pipelines.erase(it);

@@ -46,16 +46,19 @@ struct Renderer {
   // Pipeline state.
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-  VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
-  VkDescriptorSet descriptorSet = VK_NULL_HANDLE;
+  VkDescriptorPool descriptorPool = VK_NULL_HANDLE; // one set per filter (see filterSets)
   VkQueryPool queryPool = VK_NULL_HANDLE;
   VkSampler ripmapSampler = VK_NULL_HANDLE;
   std::map<std::string, VkShaderModule> shaders;
-  std::map<std::string, VkPipeline> pipelines;
-  std::map<std::string, VkSampler> samplers;
-  // recordFilterDraw: one descriptor set per filter, so one command buffer can draw several.
-  VkDescriptorPool drawSetPool = VK_NULL_HANDLE;
-  std::map<std::string, VkDescriptorSet> drawSets;
+  std::map<std::string, VkPipeline> pipelines; // "<family shader>#<specialization constants>"
+  std::map<std::string, VkSampler> samplers;   // by sampler state
+  // One descriptor set per filter, so one command buffer can draw several (the viewer's split);
+  // rewritten only when the filter's sampler changes (a new --lod-bias).
+  struct FilterSet {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkSampler sampler = VK_NULL_HANDLE; // the sampler it was written with
+  };
+  std::map<std::string, FilterSet> filterSets;
 };
 
 /// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
