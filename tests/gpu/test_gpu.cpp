@@ -86,7 +86,25 @@ std::vector<std::string> shippedScenes() {
   for (const auto& entry : fs::directory_iterator(sourcePath("scenes")))
     if (entry.path().extension() == ".toml") scenes.push_back(entry.path().string());
   std::sort(scenes.begin(), scenes.end());
+  EXPECT_FALSE(scenes.empty()) << "no scenes/*.toml";
   return scenes;
+}
+
+// A scene with its texture as uploaded and the exact per-pixel geometry at w x h (testkit.h).
+struct SceneSetup {
+  Scene scene;
+  TextureData texture;
+  std::vector<ImageF> levels;          // quantizedLevels(texture)
+  std::vector<PixelGeometry> geometry; // scenePixelGeometry(scene, w, h)
+};
+
+// Call as ASSERT_NO_FATAL_FAILURE(setUpScene(...)).
+void setUpScene(SceneSetup& s, const std::string& path, int w, int h) {
+  s.scene = loadOrDie(path);
+  std::string error;
+  ASSERT_TRUE(buildSceneTexture(s.texture, s.scene.texture, error)) << error;
+  s.levels = quantizedLevels(s.texture);
+  s.geometry = scenePixelGeometry(s.scene, w, h);
 }
 
 struct Render {
@@ -153,14 +171,12 @@ TEST_F(Gpu, AllFiltersRenderEveryScene) {
 // texel centres (144 x 81: 9 x 9 pixels per texel, texel (i, j)'s centre is pixel (9i+4, 9j+4)),
 // and at every pixel at least 0.01 texel away from a texel edge.
 TEST_F(Gpu, HwNearestMagnifyTexelCentres) {
-  Scene scene = loadOrDie(sourcePath("scenes/magnify.toml"));
   const int w = 144, h = 81;
-  TextureData texture;
-  std::string error;
-  ASSERT_TRUE(buildSceneTexture(texture, scene.texture, error)) << error;
-  std::vector<ImageF> levels = quantizedLevels(texture);
-  std::vector<PixelGeometry> geometry = scenePixelGeometry(scene, w, h);
-  Render r(scene, w, h);
+  SceneSetup setup;
+  ASSERT_NO_FATAL_FAILURE(setUpScene(setup, sourcePath("scenes/magnify.toml"), w, h));
+  const std::vector<ImageF>& levels = setup.levels;
+  const std::vector<PixelGeometry>& geometry = setup.geometry;
+  Render r(setup.scene, w, h);
   for (const char* filter : {"hw-nearest", "hw-bilinear", "nearest", "bilinear"}) {
     RenderOutput out = r.run(filter);
     ASSERT_EQ(out.color.width, w);
@@ -214,7 +230,7 @@ TEST_F(Gpu, ProbeD2ShowsLevel2) {
   struct Expect { const char* filter; bool lod; };
   for (Expect e : {Expect{"hw-mip-nearest", false}, Expect{"hw-trilinear", false}, Expect{"mip-nearest", true},
                    Expect{"trilinear", true}, Expect{"trilinear-lod", true}}) {
-    if (!findFilter(e.filter)) continue;
+    ASSERT_NE(findFilter(e.filter), nullptr) << e.filter;
     RenderOutput out = r.run(e.filter);
     int wrongColor = 0, wrongLod = 0;
     float worst = 0.0f, worstLod = 0.0f;
@@ -304,7 +320,7 @@ struct BoundsResult {
   double worst = 0.0;
 };
 
-BoundsResult checkBounds(const Scene& scene, const TextureData& texture, const std::vector<ImageF>& levels,
+BoundsResult checkBounds(const TextureData& texture, const std::vector<ImageF>& levels,
                          const std::vector<PixelGeometry>& geometry, const ImageF& color, const ImageF& stats, int mipmapPrecisionBits,
                          const std::string& maskPath) {
   BoundsResult result;
@@ -347,7 +363,6 @@ BoundsResult checkBounds(const Scene& scene, const TextureData& texture, const s
     }
   std::string error;
   EXPECT_TRUE(writeImage(mask, maskPath, error)) << error;
-  (void)scene;
   return result;
 }
 
@@ -357,24 +372,20 @@ TEST_F(Gpu, TrilinearWithinSpecBounds) {
   struct Run { const char* filter; int derivs; int precisionBits; };
   const int w = 160, h = 90;
   for (const char* sceneName : {"plane", "rotated-plane"}) {
-    Scene scene = loadOrDie(sourcePath(std::string("scenes/") + sceneName + ".toml"));
-    TextureData texture;
-    std::string error;
-    ASSERT_TRUE(buildSceneTexture(texture, scene.texture, error)) << error;
-    std::vector<ImageF> levels = quantizedLevels(texture);
-    std::vector<PixelGeometry> geometry = scenePixelGeometry(scene, w, h);
-    Render r(scene, w, h);
+    SceneSetup setup;
+    ASSERT_NO_FATAL_FAILURE(setUpScene(setup, sourcePath(std::string("scenes/") + sceneName + ".toml"), w, h));
+    Render r(setup.scene, w, h);
     int deviceBits = int(gDevice->properties.limits.mipmapPrecisionBits);
     for (Run run : {Run{"hw-trilinear", 0, 0}, Run{"hw-trilinear", 0, deviceBits}, Run{"trilinear", 0, 0},
                     Run{"trilinear", 1, 0}}) {
-      if (!findFilter(run.filter)) continue;
+      ASSERT_NE(findFilter(run.filter), nullptr) << run.filter;
       RenderSettings s;
       s.derivMode = run.derivs;
       RenderOutput out = r.run(run.filter, s);
       std::string tag = std::string(sceneName) + "-" + run.filter + (run.derivs ? "-coarse" : "") +
                         (run.precisionBits ? "-mipbits" + std::to_string(run.precisionBits) : "");
       std::string mask = outPath("bounds-" + tag + ".png");
-      BoundsResult b = checkBounds(scene, texture, levels, geometry, out.color, out.stats, run.precisionBits, mask);
+      BoundsResult b = checkBounds(setup.texture, setup.levels, setup.geometry, out.color, out.stats, run.precisionBits, mask);
       std::printf("[bounds] %-40s %zu of %zu pixels outside the spec's colour range (worst by %.5f); mask %s\n",
                   tag.c_str(), b.failing, b.covered, b.worst, mask.c_str());
       EXPECT_GT(b.covered, size_t(w * h / 3)) << tag;
@@ -537,6 +548,8 @@ TEST_F(Gpu, AnisotropicFiltersBeatTrilinear) {
                 trilinear, aniso, ewa, ripmap);
     EXPECT_LT(ewa, trilinear) << sceneName;
     EXPECT_LE(ewa, aniso) << sceneName;
-    if (std::string(sceneName) == "plane") EXPECT_LT(ripmap, trilinear);
+    if (std::string(sceneName) == "plane") {
+      EXPECT_LT(ripmap, trilinear);
+    }
   }
 }
