@@ -6,16 +6,11 @@
 #   2. probe.glsl is fixed (it paints everything red): "hardware.frag recompiled and swapped in";
 #   3. SIGTERM ends the viewer cleanly (exit 0, no validation message) and its last frame, the
 #      --screenshot, must be red: the reloaded shader is the one that ran.
-# Exit 77 (skipped) without xvfb-run. Run from the source tree's root.
+# Exit 77 (skipped) without xvfb-run or without a usable Vulkan device. Run from the source
+# tree's root.
 set -u
 texfilter=$1 check=$2 work=$3 display=$4
-here=$(cd "$(dirname "$0")" && pwd)
-if ! command -v xvfb-run >/dev/null 2>&1; then
-  echo "SKIP: xvfb-run not found (Debian: apt-get install xvfb xauth): the viewer test needs an X server"
-  exit 77
-fi
-source "$here/../../tools/env.sh"
-export TEXFILTER_VALIDATION=1
+source "$(dirname "$0")/common.sh"
 rm -rf "$work"
 mkdir -p "$work"
 cp -r shaders "$work/shaders"
@@ -29,10 +24,15 @@ xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" bash -c '
     --screenshot "$work/final.png" > "$work/out.log" 2> "$work/err.log" &
   pid=$!
   fail() { echo "FAIL: $*"; kill -TERM $pid 2>/dev/null; wait $pid; echo 1 > "$work/rc"; exit 1; }
+  exited() { # the viewer ended by itself: 77 (no usable device) is passed on as a skip
+    wait $pid; code=$?
+    if [[ $code == 77 ]]; then echo 77 > "$work/rc"; exit 77; fi
+    fail "the viewer exited early (exit $code) waiting for \"$1\""
+  }
   wait_for() { # pattern file: up to 60 s
     for _ in $(seq 600); do
       grep -q -- "$1" "$2" 2>/dev/null && return 0
-      kill -0 $pid 2>/dev/null || fail "the viewer exited early waiting for \"$1\""
+      kill -0 $pid 2>/dev/null || exited "$1"
       sleep 0.1
     done
     fail "timed out waiting for \"$1\" in $2"
@@ -64,5 +64,6 @@ xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" bash -c '
 rc=$(cat "$work/rc" 2>/dev/null || echo none)
 echo "--- viewer stdout"; cat "$work/out.log" 2>/dev/null
 echo "--- viewer stderr"; cat "$work/err.log" 2>/dev/null
+if [[ "$rc" == 77 ]]; then echo "SKIP: no usable Vulkan device"; exit 77; fi
 if [[ "$rc" != 0 ]]; then echo "FAIL: texfilter view exited with $rc"; exit 1; fi
 exec "$check" "$work/final.png" --size 320x180 --red

@@ -6,13 +6,7 @@
 set -u
 texfilter=$1 check=$2 out=$3 display=$4
 shift 4
-here=$(cd "$(dirname "$0")" && pwd)
-if ! command -v xvfb-run >/dev/null 2>&1; then
-  echo "SKIP: xvfb-run not found (Debian: apt-get install xvfb xauth): the viewer test needs an X server"
-  exit 77
-fi
-source "$here/../../tools/env.sh"
-export TEXFILTER_VALIDATION=1
+source "$(dirname "$0")/common.sh"
 mkdir -p "$(dirname "$out")"
 rm -f "$out" "$out.rc"
 # xvfb-run's own exit status also reports its cleanup; keep the viewer's in a file.
