@@ -6,7 +6,7 @@
 #   viewer_hot_reload        a shader edited while the viewer runs: compile error reported as
 #                            file:line with the previous shader kept, then the fix swapped in
 #                            and seen in the last frame (needs glslang-dev; hot_reload.sh)
-if(NOT (TEXFILTER_VIEWER AND glfw3_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/host/viewer.cpp))
+if(NOT TEXFILTER_BUILD_VIEWER) # set in the top-level CMakeLists.txt
   message(STATUS "viewer not built: viewer tests are not added")
   return()
 endif()
@@ -28,7 +28,7 @@ add_test(NAME viewer_split_screenshot
 set_tests_properties(viewer_split_screenshot PROPERTIES ENVIRONMENT "CHECK_ARGS=--size 320x180")
 set(TEXFILTER_VIEWER_TESTS viewer_screenshot viewer_split_screenshot)
 
-if(glslang_FOUND)
+if(TEXFILTER_HOT_RELOAD)
   add_test(NAME viewer_hot_reload
     COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/hot_reload.sh $<TARGET_FILE:texfilter> $<TARGET_FILE:texfilter_check_image>
             ${TEXFILTER_VIEWER_OUT}/hot_reload 180
