@@ -14,8 +14,8 @@ target_compile_definitions(texfilter_unit_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(texfilter_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
-include(${CMAKE_CURRENT_SOURCE_DIR}/snippets/snippets.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/snippets/snippets.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cmake)

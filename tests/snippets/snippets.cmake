@@ -45,9 +45,8 @@ foreach(name consumer_lod consumer_trilinear consumer_barycentric)
   endif()
 endforeach()
 
-find_program(TEXFILTER_GLSLC glslc)
-add_test(NAME snippet_all_twice
-  COMMAND ${CMAKE_COMMAND} -DGLSLANG_VALIDATOR=${GLSLANG_VALIDATOR} -DGLSLC=${TEXFILTER_GLSLC}
+add_test(NAME snippet_all_twice # GLSLC: the top-level CMakeLists.txt's (required)
+  COMMAND ${CMAKE_COMMAND} -DGLSLANG_VALIDATOR=${GLSLANG_VALIDATOR} -DGLSLC=${GLSLC}
           -DINCLUDE_DIR=${TEXFILTER_SNIPPET_INCLUDE_DIR} -DOUT_DIR=${TEXFILTER_SNIPPET_OUT}
           -P ${CMAKE_CURRENT_LIST_DIR}/all_snippets.cmake)
 set_tests_properties(snippet_all_twice PROPERTIES LABELS "unit;snippets")
