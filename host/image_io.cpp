@@ -17,24 +17,6 @@
 
 namespace {
 
-// Local copies of the sRGB transfer functions (IEC 61966-2-1), so that the file codec does not
-// depend on anything but this file.
-float encodeSrgb(float c) {
-  if (!(c > 0.0f)) return 0.0f; // also NaN -> 0
-  if (c >= 1.0f) return 1.0f;
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-float decodeSrgb(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
-uint8_t toByte(float v) { // v in [0, 1] (already clamped), round to nearest
-  return uint8_t(std::lround(double(v) * 255.0));
-}
-
-float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; } // NaN -> 0
-
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -80,10 +62,10 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
     std::vector<uint8_t> bytes(count * 4);
     for (size_t i = 0; i < count; ++i) {
       const glm::vec4& p = image.pixels[i];
-      bytes[i * 4 + 0] = toByte(encodeSrgb(p.r));
-      bytes[i * 4 + 1] = toByte(encodeSrgb(p.g));
-      bytes[i * 4 + 2] = toByte(encodeSrgb(p.b));
-      bytes[i * 4 + 3] = toByte(clamp01(p.a));
+      bytes[i * 4 + 0] = quantize8(linearToSrgb(p.r));
+      bytes[i * 4 + 1] = quantize8(linearToSrgb(p.g));
+      bytes[i * 4 + 2] = quantize8(linearToSrgb(p.b));
+      bytes[i * 4 + 3] = quantize8(p.a);
     }
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("oiio:UnassociatedAlpha", 1); // our bytes are straight alpha: write them as is
@@ -140,7 +122,7 @@ bool readImage(ImageF& image, const std::string& path, std::string& error) {
     const int colour = (nc <= 2) ? 1 : 3; // grey or RGB
     for (int c = 0; c < 3; ++c) {
       const float x = p[colour == 1 ? 0 : c];
-      v[c] = integer ? decodeSrgb(x) : x;
+      v[c] = integer ? srgbToLinear(x) : x;
     }
     if (alpha >= 0) v.a = p[alpha];
     image.pixels[i] = v;

@@ -290,18 +290,19 @@ bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, 
                     bool withRipmap) {
   TextureData texture;
   if (!buildSceneTexture(texture, scene.texture, error)) return false;
-  uint32_t maxDim = device.properties.limits.maxImageDimension2D;
-  Ripmap ripmap;
-  if (withRipmap) {
-    ripmap = buildRipmap(texture.levels[0]);
-  } else { // a 1x1 stand-in keeps the descriptor set valid
-    ripmap.atlas = makeImage(1, 1, glm::vec4(0.0f));
-  }
-  if (uint32_t(ripmap.atlas.width) > maxDim || uint32_t(ripmap.atlas.height) > maxDim) {
-    error = scene.texture.path + ": texture too large for this device (ripmap atlas " + std::to_string(ripmap.atlas.width) +
-            "x" + std::to_string(ripmap.atlas.height) + " > " + std::to_string(maxDim) + ")";
+  // Check the sizes before building anything large (the ripmap atlas is about 2w x 2h).
+  int maxDim = int(device.properties.limits.maxImageDimension2D);
+  const ImageF& base = texture.levels[0];
+  Ripmap layout = withRipmap ? ripmapLayout(base.width, base.height) : Ripmap{};
+  int needW = std::max(base.width, layout.atlas.width), needH = std::max(base.height, layout.atlas.height);
+  if (needW > maxDim || needH > maxDim) {
+    error = scene.path + ": the texture (" + std::to_string(base.width) + "x" + std::to_string(base.height) +
+            (withRipmap ? ", ripmap atlas " + std::to_string(layout.atlas.width) + "x" + std::to_string(layout.atlas.height) : "") +
+            ") is larger than this device's maxImageDimension2D " + std::to_string(maxDim);
     return false;
   }
+  // Without the ripmap a 1x1 stand-in keeps the descriptor set valid.
+  Ripmap ripmap = withRipmap ? buildRipmap(base) : Ripmap{makeImage(1, 1, glm::vec4(0.0f))};
   r.device = &device;
   r.hasRipmap = withRipmap;
   r.width = width;

@@ -126,11 +126,6 @@ VkFormat vulkanFormat(TexelFormat format) {
   return VK_FORMAT_UNDEFINED;
 }
 
-static uint8_t quantize8(float value) {
-  float clamped = std::fmin(std::fmax(value, 0.0f), 1.0f);
-  return uint8_t(std::lround(clamped * 255.0f));
-}
-
 std::vector<uint8_t> encodeTexels(const ImageF& image, TexelFormat format) {
   size_t count = image.pixels.size();
   if (format == TexelFormat::Float32) {

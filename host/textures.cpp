@@ -36,8 +36,7 @@ float srgbCode(int code) { return srgbToLinear(float(code) / 255.0f); }
 
 // The linear value whose 8-bit sRGB encoding is nearest to `linear`: it survives an Srgb8 upload.
 float quantizeSrgb8(float linear) {
-  float code = std::round(std::clamp(linearToSrgb(linear), 0.0f, 1.0f) * 255.0f);
-  return srgbToLinear(code / 255.0f);
+  return srgbToLinear(float(quantize8(linearToSrgb(linear))) / 255.0f);
 }
 
 // One source texel's share of a destination texel.
@@ -112,6 +111,11 @@ int levelSize(int size, int level) { return std::max(1, size >> level); }
 } // namespace
 
 // sRGB transfer functions, IEC 61966-2-1.
+uint8_t quantize8(float value) {
+  float clamped = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f; // NaN -> 0
+  return uint8_t(std::lround(clamped * 255.0f));
+}
+
 float srgbToLinear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
@@ -246,22 +250,26 @@ bool buildSceneTexture(TextureData& texture, const TextureDesc& desc, std::strin
   return true;
 }
 
-Ripmap buildRipmap(const ImageF& base) {
+Ripmap ripmapLayout(int width, int height) {
   Ripmap rip;
-  rip.levelsX = mipLevelCount(base.width, 1);
-  rip.levelsY = mipLevelCount(1, base.height);
-  int atlasWidth = 0, atlasHeight = 0;
+  rip.levelsX = mipLevelCount(width, 1);
+  rip.levelsY = mipLevelCount(1, height);
   for (int i = 0; i < rip.levelsX; ++i) {
-    rip.offsetX.push_back(atlasWidth);
-    rip.sizeX.push_back(levelSize(base.width, i));
-    atlasWidth += rip.sizeX.back();
+    rip.offsetX.push_back(rip.atlas.width);
+    rip.sizeX.push_back(levelSize(width, i));
+    rip.atlas.width += rip.sizeX.back();
   }
   for (int j = 0; j < rip.levelsY; ++j) {
-    rip.offsetY.push_back(atlasHeight);
-    rip.sizeY.push_back(levelSize(base.height, j));
-    atlasHeight += rip.sizeY.back();
+    rip.offsetY.push_back(rip.atlas.height);
+    rip.sizeY.push_back(levelSize(height, j));
+    rip.atlas.height += rip.sizeY.back();
   }
-  rip.atlas = makeImage(atlasWidth, atlasHeight, glm::vec4(0.0f));
+  return rip;
+}
+
+Ripmap buildRipmap(const ImageF& base) {
+  Ripmap rip = ripmapLayout(base.width, base.height);
+  rip.atlas = makeImage(rip.atlas.width, rip.atlas.height, glm::vec4(0.0f));
 
   // Level (i, 0) halves x of (i-1, 0); level (i, j) halves y of (i, j-1): each step resamples one
   // axis only, with the footprint box of downsample() (mean-preserving for odd sizes).

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -38,9 +39,12 @@ struct Ripmap {
   std::vector<int> sizeX, sizeY;         // per i / per j
 };
 
-/// sRGB transfer functions (IEC 61966-2-1), on one channel: encoded <-> linear.
 /// A width x height image filled with one value.
 ImageF makeImage(int width, int height, glm::vec4 fill);
+
+/// sRGB transfer functions (IEC 61966-2-1), on one channel: encoded <-> linear.
+/// An 8-bit code of a [0, 1] value: clamped (NaN -> 0), rounded to nearest.
+uint8_t quantize8(float value);
 
 float srgbToLinear(float c);
 float linearToSrgb(float c);
@@ -67,6 +71,10 @@ std::vector<ImageF> buildMipChain(const ImageF& base);
 
 /// Builds the texture a scene describes (procedural or file), with its mip chain.
 bool buildSceneTexture(TextureData& texture, const TextureDesc& desc, std::string& error);
+
+/// The ripmap layout of a width x height image: levels, sizes, offsets, and atlas.width/height,
+/// with no pixels (cheap: for size checks before building).
+Ripmap ripmapLayout(int width, int height);
 
 /// Builds the ripmap atlas of a level-0 image.
 Ripmap buildRipmap(const ImageF& base);
