@@ -3,12 +3,11 @@
 #include "image_io.h"
 #include "metrics.h"
 #include "sheet.h"
+#include "test_util.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -30,13 +29,6 @@ ImageF pattern(int w, int h) {
 float encode(float c) { // sRGB encode, for comparing in display space
   c = std::clamp(c, 0.0f, 1.0f);
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-std::filesystem::path tempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("texfilter-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 size_t fileCount(const std::filesystem::path& dir) {
@@ -239,7 +231,7 @@ TEST(MetricsHeatMap, AbsDiffScaled) {
 
 // ---------------------------------------------------------------------------------------------
 TEST(ImageIo, PngRoundTrip) {
-  const auto dir = tempDir("png");
+  const auto dir = testTempDir("texfilter-metrics-png");
   const std::string path = (dir / "img.png").string();
   const ImageF a = pattern(33, 17);
   std::string error;
@@ -259,7 +251,7 @@ TEST(ImageIo, PngRoundTrip) {
 
 TEST(ImageIo, PngIsSrgbEncoded) {
   // Byte 128 is sRGB 128/255 = 0.501961, i.e. linear ((0.501961 + 0.055) / 1.055)^2.4 = 0.215861.
-  const auto dir = tempDir("srgb");
+  const auto dir = testTempDir("texfilter-metrics-srgb");
   const std::string path = (dir / "grey.png").string();
   std::string error;
   ASSERT_TRUE(writeImage(makeImage(2, 2, glm::vec4(0.215861f, 0.0f, 1.0f, 0.5f)), path, error)) << error;
@@ -277,7 +269,7 @@ TEST(ImageIo, PngIsSrgbEncoded) {
 }
 
 TEST(ImageIo, ExrRoundTrip) {
-  const auto dir = tempDir("exr");
+  const auto dir = testTempDir("texfilter-metrics-exr");
   const std::string path = (dir / "img.exr").string();
   ImageF a = pattern(20, 12);
   a.pixels[0] = glm::vec4(3.5f, 100.0f, 0.001f, 1.0f); // HDR and small values survive
@@ -294,7 +286,7 @@ TEST(ImageIo, ExrRoundTrip) {
 }
 
 TEST(ImageIo, OverwriteReplaces) {
-  const auto dir = tempDir("overwrite");
+  const auto dir = testTempDir("texfilter-metrics-overwrite");
   const std::string path = (dir / "img.png").string();
   std::string error;
   ASSERT_TRUE(writeImage(makeImage(4, 4, glm::vec4(0.0f)), path, error)) << error;
@@ -307,7 +299,7 @@ TEST(ImageIo, OverwriteReplaces) {
 }
 
 TEST(ImageIo, UnwritableDirFails) {
-  const auto dir = tempDir("unwritable");
+  const auto dir = testTempDir("texfilter-metrics-unwritable");
   const ImageF a = makeImage(4, 4, glm::vec4(0.5f));
   std::string error;
   // A folder that does not exist.
@@ -325,7 +317,7 @@ TEST(ImageIo, UnwritableDirFails) {
 }
 
 TEST(ImageIo, UnknownExtensionFails) {
-  const auto dir = tempDir("ext");
+  const auto dir = testTempDir("texfilter-metrics-ext");
   std::string error;
   EXPECT_FALSE(writeImage(makeImage(4, 4, glm::vec4(0.5f)), (dir / "img.jpg").string(), error));
   EXPECT_NE(error.find(".jpg"), std::string::npos) << error;

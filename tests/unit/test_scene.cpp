@@ -1,22 +1,31 @@
 // test_scene.cpp — scene parsing, its errors (file:line), mesh triangles and the camera matrix.
 #include "scene.h"
+#include "test_util.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 namespace {
 
-const char* kShippedScenes[] = {"plane",     "magnify",  "rotated-plane", "tunnel",
-                                "miplevels", "probe-d2", "perspective"};
-
 std::string scenePath(const std::string& name) {
   return std::string(TEXFILTER_SOURCE_DIR) + "/scenes/" + name + ".toml";
+}
+
+// The shipped scenes: the names of scenes/*.toml, sorted (so a new scene is covered at once).
+std::vector<std::string> shippedScenes() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TEXFILTER_SOURCE_DIR) + "/scenes"))
+    if (entry.is_regular_file() && entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 std::string readText(const std::string& path) {
@@ -70,7 +79,9 @@ TEST(SceneParse, MinimalSceneHasDefaults) {
 }
 
 TEST(SceneParse, EveryShippedSceneLoads) {
-  for (const char* name : kShippedScenes) {
+  const std::vector<std::string> names = shippedScenes();
+  ASSERT_GE(names.size(), 7u); // plane, magnify, rotated-plane, tunnel, miplevels, probe-d2, perspective
+  for (const std::string& name : names) {
     Scene scene;
     std::string error;
     EXPECT_TRUE(loadScene(scene, scenePath(name), error)) << name << ": " << error;
@@ -167,7 +178,7 @@ repeat = 4
 }
 
 TEST(SceneParse, FileTextureResolvesAgainstSceneFolder) {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "texfilter_scene_test";
+  const std::filesystem::path dir = testTempDir("texfilter-scene-file-texture");
   std::filesystem::create_directories(dir / "tex");
   std::ofstream(dir / "tex" / "a.png") << "not really a png, but readable";
   std::string text = std::string(kMinimal);
@@ -305,21 +316,23 @@ TEST(SceneErrors, LoadSceneNamesFileAndLine) {
   EXPECT_FALSE(loadScene(scene, "/no/such/scene.toml", error));
   EXPECT_EQ(error.rfind("/no/such/scene.toml: ", 0), 0u) << error;
 
-  std::filesystem::path path = std::filesystem::temp_directory_path() / "texfilter_bad_scene.toml";
+  const std::filesystem::path dir = testTempDir("texfilter-scene-bad");
+  const std::filesystem::path path = dir / "bad.toml";
   std::string text = kMinimal;
   text.insert(text.find("[texture]"), "fov_y_deg = 190\n");
   std::ofstream(path) << text;
   EXPECT_FALSE(loadScene(scene, path.string(), error));
   EXPECT_EQ(error, path.string() + ":5: [camera] fov_y_deg = 190: must be in (0, 180)");
-  std::filesystem::remove(path);
+  std::filesystem::remove_all(dir);
 }
 
 // Deterministic fuzzing: mutate the shipped scenes 1000 times; parseScene must return (true, or false
 // with "source:line: message") and never crash or throw.
 TEST(SceneFuzz, MutatedScenesNeverCrash) {
   std::vector<std::string> texts;
-  for (const char* name : kShippedScenes)
+  for (const std::string& name : shippedScenes())
     texts.push_back(readText(scenePath(name)));
+  ASSERT_FALSE(texts.empty());
   const char* replacements[] = {"1e400", "-1", "-0.0", "nan", "inf", "-inf", "\"x\"", "true", "[]",
                                 "99999999999999999999", "0", "{}", "[1, [2]]", "1979-05-27", "\"\""};
   const char bytes[] = "[]{}=\"'#.,\n\t 0123456789-+eE_abc\\\x01\xff";

@@ -1,4 +1,5 @@
 // test_textures.cpp — procedural textures, image files, mip chains and ripmaps.
+#include "test_util.h"
 #include "textures.h"
 
 #include <OpenImageIO/imageio.h>
@@ -43,12 +44,6 @@ void expectMeanNear(const ImageF& a, const ImageF& b, double tolerance) {
 
 // Encodes a linear value to an 8-bit sRGB code.
 int srgbCodeOf(float linear) { return int(std::lround(linearToSrgb(linear) * 255.0f)); }
-
-std::filesystem::path tempDir() {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "texfilter_textures_test";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 } // namespace
 
@@ -165,7 +160,8 @@ TEST(TextureScene, FormatsAndWrap) {
 }
 
 TEST(TextureFile, LoadsPngWrittenWithOiio) {
-  std::filesystem::path path = tempDir() / "grey2x2.png";
+  const std::filesystem::path dir = testTempDir("texfilter-textures-png");
+  std::filesystem::path path = dir / "grey2x2.png";
   {
     const unsigned char pixels[4] = {0, 128, 255, 64}; // one grey channel
     OIIO::ImageSpec spec(2, 2, 1, OIIO::TypeDesc::UINT8);
@@ -196,10 +192,12 @@ TEST(TextureFile, LoadsPngWrittenWithOiio) {
   ASSERT_TRUE(buildSceneTexture(tex, desc, error)) << error;
   EXPECT_EQ(tex.levels.size(), 2u);
   EXPECT_EQ(tex.format, TexelFormat::Srgb8);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TextureFile, FloatFilesAreLinear) {
-  std::filesystem::path path = tempDir() / "rgba.exr";
+  const std::filesystem::path dir = testTempDir("texfilter-textures-exr");
+  std::filesystem::path path = dir / "rgba.exr";
   {
     const float pixels[4] = {0.5f, 2.0f, 0.25f, 0.75f};
     OIIO::ImageSpec spec(1, 1, 4, OIIO::TypeDesc::HALF);
@@ -214,21 +212,24 @@ TEST(TextureFile, FloatFilesAreLinear) {
   ASSERT_TRUE(loadImageFile(image, format, path.string(), true, error)) << error;
   EXPECT_EQ(format, TexelFormat::Float32);
   EXPECT_EQ(image.at(0, 0), glm::vec4(0.5f, 2.0f, 0.25f, 0.75f));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TextureFile, MissingAndGarbageFilesFail) {
   ImageF image;
   TexelFormat format;
   std::string error;
-  std::string missing = (tempDir() / "no-such-file.png").string();
+  const std::filesystem::path dir = testTempDir("texfilter-textures-bad-files");
+  std::string missing = (dir / "no-such-file.png").string();
   EXPECT_FALSE(loadImageFile(image, format, missing, true, error));
   EXPECT_EQ(error.rfind(missing, 0), 0u) << error;
 
-  std::filesystem::path garbage = tempDir() / "garbage.png";
+  std::filesystem::path garbage = dir / "garbage.png";
   std::ofstream(garbage, std::ios::binary) << "this is not an image at all";
   error.clear();
   EXPECT_FALSE(loadImageFile(image, format, garbage.string(), true, error));
   EXPECT_EQ(error.rfind(garbage.string(), 0), 0u) << error;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MipChain, LevelCount) {
@@ -287,7 +288,8 @@ TEST(MipChain, OddSizeUsesFootprintWeights) {
 }
 
 TEST(MipChain, SrgbDecodedBeforeAveraging) {
-  std::filesystem::path path = tempDir() / "blackwhite.png";
+  const std::filesystem::path dir = testTempDir("texfilter-textures-srgb-mips");
+  std::filesystem::path path = dir / "blackwhite.png";
   {
     const unsigned char pixels[6] = {0, 0, 0, 255, 255, 255};
     OIIO::ImageSpec spec(2, 1, 3, OIIO::TypeDesc::UINT8);
@@ -307,6 +309,7 @@ TEST(MipChain, SrgbDecodedBeforeAveraging) {
   // The average of linear 0 and 1 is linear 0.5 (sRGB code 188), not sRGB 0.5 (linear 0.214).
   EXPECT_FLOAT_EQ(tex.levels[1].at(0, 0).r, 0.5f);
   EXPECT_EQ(srgbCodeOf(tex.levels[1].at(0, 0).r), 188);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MipChain, MemoryReport) {
