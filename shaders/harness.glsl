@@ -4,9 +4,12 @@
 #define HARNESS_GLSL
 
 #extension GL_GOOGLE_include_directive : require
-#extension GL_KHR_shader_subgroup_quad : require
 #include "shared.h"
 #include "harness_vertices.glsl"
+// tf_derivs_fine / tf_derivs_quad_coarse for harnessDerivatives (lod.glsl enables
+// GL_KHR_shader_subgroup_quad for the latter).
+#define TF_ENABLE_QUAD_DERIVS
+#include "texfilter/lod.glsl"
 
 layout(constant_id = 0) const int kFilterId = 0;
 layout(constant_id = 1) const int kEmulation = 0; // kEmulate* bits of shared.h
@@ -34,12 +37,10 @@ vec2 harnessUv() {
 // Fine: per row / column. Coarse: the 2x2 quad's top-left pixel's derivatives (top-right minus
 // top-left, bottom-left minus top-left), broadcast to the quad: what lavapipe's sampler uses.
 void harnessDerivatives(vec2 uv, out vec2 duvDx, out vec2 duvDy) {
-  duvDx = dFdxFine(uv);
-  duvDy = dFdyFine(uv);
-  if (kDerivMode == kDerivsCoarse) {
-    duvDx = subgroupQuadBroadcast(duvDx, 0);
-    duvDy = subgroupQuadBroadcast(duvDy, 0);
-  }
+  if (kDerivMode == kDerivsCoarse)
+    tf_derivs_quad_coarse(uv, duvDx, duvDy);
+  else
+    tf_derivs_fine(uv, duvDx, duvDy);
 }
 
 #endif
