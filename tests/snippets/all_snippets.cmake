@@ -27,7 +27,10 @@ set(failed FALSE)
 foreach(variant plain features)
   set(defs)
   if(variant STREQUAL "features")
-    set(defs -DTF_ENABLE_QUAD_DERIVS -DTF_LAVAPIPE_LOD)
+    # Every optional feature of the snippets. TF_ENABLE_QUAD_DERIVS and
+    # TF_EWA_APPROX_SUBGROUP_LOOP enable their subgroup extensions themselves and need SPIR-V 1.3
+    # (--target-env vulkan1.1 or later: vulkan1.2 below).
+    set(defs -DTF_ENABLE_QUAD_DERIVS -DTF_LAVAPIPE_LOD -DTF_EWA_USE_TABLE -DTF_EWA_APPROX_SUBGROUP_LOOP)
   endif()
   execute_process(
     COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.2 -I${INCLUDE_DIR} ${defs}

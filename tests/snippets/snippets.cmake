@@ -5,6 +5,10 @@
 #                              by glslangValidator -V with -I shaders/include (globbed: a new
 #                              consumer_*.frag is picked up at the next configure)
 #   snippet_*_options          the same with the snippets' options defined
+#   snippet_consumer_compute   tests/snippets/consumer_compute.comp: a compute shader (no
+#                              derivatives in that stage) using lod, trilinear, ewa, ewa_approx,
+#                              ripmap and barycentric with -DTF_NO_DERIVATIVES (and _options: with
+#                              the ewa / lod options too)
 #   snippet_all_twice          every shaders/include/texfilter/*.glsl (globbed when the test runs,
 #                              so snippets added later are covered) included twice in one shader:
 #                              include guards, no clashing names (all_snippets.cmake)
@@ -44,6 +48,17 @@ foreach(name consumer_lod consumer_trilinear consumer_barycentric)
     set_tests_properties(snippet_${name}_options PROPERTIES LABELS "unit;snippets")
   endif()
 endforeach()
+
+# A compute-shader consumer: TF_NO_DERIVATIVES leaves out lod.glsl's dFdx helpers.
+set(src ${CMAKE_CURRENT_LIST_DIR}/consumer_compute.comp)
+add_test(NAME snippet_consumer_compute
+  COMMAND ${GLSLANG_VALIDATOR} ${TEXFILTER_SNIPPET_FLAGS} -DTF_NO_DERIVATIVES
+          -o ${TEXFILTER_SNIPPET_OUT}/consumer_compute.spv ${src})
+add_test(NAME snippet_consumer_compute_options
+  COMMAND ${GLSLANG_VALIDATOR} ${TEXFILTER_SNIPPET_FLAGS} -DTF_NO_DERIVATIVES -DTF_LAVAPIPE_LOD
+          -DTF_EWA_USE_TABLE -DTF_EWA_APPROX_SUBGROUP_LOOP
+          -o ${TEXFILTER_SNIPPET_OUT}/consumer_compute_options.spv ${src})
+set_tests_properties(snippet_consumer_compute snippet_consumer_compute_options PROPERTIES LABELS "unit;snippets")
 
 add_test(NAME snippet_all_twice # GLSLC: the top-level CMakeLists.txt's (required)
   COMMAND ${CMAKE_COMMAND} -DGLSLANG_VALIDATOR=${GLSLANG_VALIDATOR} -DGLSLC=${GLSLC}
