@@ -3,16 +3,11 @@
 #include "bench.h"
 
 #include "filters.h"
+#include "metrics.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
-
-static double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 /// Median over rounds of the median draw time over frames.
 struct Timer {
@@ -32,11 +27,14 @@ struct Timer {
 };
 
 static bool benchPairs(Timer& timer, const std::vector<const FilterInfo*>& filters, int rounds, std::string& error) {
+  // Each filter, then each distinct twin, once per round (twins are shared: hw-trilinear by five).
+  std::vector<const FilterInfo*> order = filters;
+  for (const FilterInfo* f : filters)
+    if (f->twin[0] && std::find(order.begin(), order.end(), findFilter(f->twin)) == order.end())
+      order.push_back(findFilter(f->twin));
   for (int round = 0; round < rounds; ++round)
-    for (const FilterInfo* f : filters) {
+    for (const FilterInfo* f : order)
       if (!timer.measure(*f, f->name, timer.settings.maxAniso, error)) return false;
-      if (f->twin[0] && !timer.measure(*findFilter(f->twin), f->twin, timer.settings.maxAniso, error)) return false;
-    }
   std::printf("| filter | ms | twin | twin ms | ratio |\n|---|---:|---|---:|---:|\n");
   for (const FilterInfo* f : filters) {
     double ms = timer.result(f->name);
@@ -51,11 +49,10 @@ static bool benchPairs(Timer& timer, const std::vector<const FilterInfo*>& filte
 }
 
 // Cost against max_aniso: ewa and ewa-approx with the clamp at 1..16, and the hardware sampler at
-// the same maxAnisotropy (1 = plain hw-trilinear). All relative to hw-trilinear of the same round.
+// the same maxAnisotropy (1 = plain hw-trilinear); ewa-approx relative to that max_aniso 1 row.
 static bool benchAnisoSweep(Timer& timer, int rounds, std::string& error) {
   const int ratios[] = {1, 2, 4, 8, 16};
   for (int round = 0; round < rounds; ++round) {
-    if (!timer.measure(*findFilter("hw-trilinear"), "hw-trilinear", 1.0f, error)) return false;
     for (int a : ratios) {
       std::string hw = a == 1 ? "hw-trilinear" : "hw-aniso" + std::to_string(a);
       std::string suffix = "@" + std::to_string(a);
@@ -65,7 +62,7 @@ static bool benchAnisoSweep(Timer& timer, int rounds, std::string& error) {
         return false;
     }
   }
-  double base = timer.result("hw-trilinear");
+  double base = timer.result("hw-trilinear@1"); // max_aniso 1 is plain hw-trilinear
   std::printf("\n| max_aniso | hw-aniso ms | ewa ms | ewa-approx ms | ewa / hw-aniso | ewa-approx / hw-trilinear |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|\n");
   for (int a : ratios) {

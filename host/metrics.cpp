@@ -122,3 +122,10 @@ ImageF absDiffImage(const ImageF& a, const ImageF& b) {
     out.pixels[i] = glm::vec4(kAbsDiffScale * glm::abs(glm::vec3(a.pixels[i]) - glm::vec3(b.pixels[i])), 1.0f);
   return out;
 }
+
+double median(std::vector<double> values) {
+  assert(!values.empty());
+  std::sort(values.begin(), values.end());
+  size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}

@@ -5,6 +5,7 @@
 #include "textures.h"
 
 #include <cstddef>
+#include <vector>
 
 /// The fixed scale of every error heat map: a per-pixel max-channel absolute error of 0 maps to
 /// the first colour of the colour map, kHeatMapScaleMax (linear units, i.e. a quarter of the
@@ -71,3 +72,6 @@ ImageF errorHeatMap(const ImageF& a, const ImageF& b, float scaleMax = kHeatMapS
 /// The difference image written when an image-diff test fails: RGB = kAbsDiffScale * |a - b|
 /// (linear, not clamped: clamping happens when written as PNG), alpha 1.
 ImageF absDiffImage(const ImageF& a, const ImageF& b);
+
+/// The median of a non-empty list (the mean of the two middle values for an even count).
+double median(std::vector<double> values);

@@ -1,6 +1,7 @@
 // render.cpp — pipelines, samplers, the draw with timestamp queries, readback.
 #include "render.h"
 
+#include "metrics.h"
 #include "shared.h"
 
 #include <algorithm>
@@ -449,8 +450,7 @@ static double medianDrawMs(const Renderer& r, int frames) {
   std::vector<double> ms;
   for (int i = 0; i < frames; ++i)
     ms.push_back(double(stamps[2 * i + 1] - stamps[2 * i]) * r.device->properties.limits.timestampPeriod * 1e-6);
-  std::sort(ms.begin(), ms.end());
-  return frames % 2 ? ms[frames / 2] : 0.5 * (ms[frames / 2 - 1] + ms[frames / 2]);
+  return median(ms);
 }
 
 /// What the device or the renderer cannot do for this filter and these settings, as an error.
