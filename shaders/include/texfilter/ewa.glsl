@@ -104,21 +104,19 @@ float tf_ewa_weight(float r2) {
 }
 #endif
 
-// Derivatives as the filter accepts them: NaN / Inf give zero (the filter then degrades to the
-// +1 reconstruction disc: a smooth, finite texel average); finite but huge ones are scaled down
-// to 1e8 texels, keeping their directions, so no product below overflows.
+// Derivatives as the filter accepts them, as texfilter/lod.glsl treats a footprint: a NaN
+// component is 0 (no footprint along it); +-Inf and huge ones are clamped to +-1e30, so an
+// unbounded footprint gives the blurriest result (the coarsest level), not the sharpest; then
+// footprints above 1e8 texels are scaled down to 1e8, keeping their directions, so no product
+// below overflows.
 void tf_ewa_sanitize(inout vec2 jx, inout vec2 jy) {
   vec4 j = vec4(jx, jy);
-  if (!all(lessThan(abs(j), vec4(1e30)))) { // false for NaN and Inf
-    jx = vec2(0.0);
-    jy = vec2(0.0);
-    return;
-  }
+  j = mix(j, vec4(0.0), isnan(j));
+  j = clamp(j, vec4(-1e30), vec4(1e30));
   float m = max(max(abs(j.x), abs(j.y)), max(abs(j.z), abs(j.w)));
-  if (m > 1e8) {
-    jx *= 1e8 / m;
-    jy *= 1e8 / m;
-  }
+  if (m > 1e8) j *= 1e8 / m;
+  jx = j.xy;
+  jy = j.zw;
 }
 
 // Heckbert's conic of two derivative vectors in texels, with the +1 reconstruction term:
