@@ -232,15 +232,21 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     return kExitBadInput;
   }
-  auto fail = [&](int code) {
+  auto discardStaging = [&] {
     std::error_code ec;
     fs::remove_all(staging, ec);
+  };
+  auto fail = [&](int code) {
+    discardStaging();
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     return code;
   };
 
   Device device;
-  if (!openDevice(device, deviceName)) return fail(kExitNoDevice);
+  if (!openDevice(device, deviceName)) { // openDevice has said why
+    discardStaging();
+    return kExitNoDevice;
+  }
   Renderer renderer;
   if (!createRenderer(renderer, device, scene, scene.width, scene.height, error)) return closeDevice(device, fail(kExitBadInput));
 

@@ -55,6 +55,12 @@ static std::string knownNames() {
   return names;
 }
 
+const FilterInfo* findFilter(const std::string& name, std::string& error) {
+  const FilterInfo* filter = findFilter(name);
+  if (!filter) error = "unknown filter '" + name + "' (known: " + knownNames() + ", or all)";
+  return filter;
+}
+
 bool parseFilterList(std::vector<const FilterInfo*>& filters, const std::string& list, std::string& error) {
   filters.clear();
   std::stringstream stream(list);
@@ -65,11 +71,8 @@ bool parseFilterList(std::vector<const FilterInfo*>& filters, const std::string&
         if (!filter.debug && filter.family != FilterFamily::Supersample) filters.push_back(&filter);
       continue;
     }
-    const FilterInfo* filter = findFilter(name);
-    if (!filter) {
-      error = "unknown filter '" + name + "' (known: " + knownNames() + ", or all)";
-      return false;
-    }
+    const FilterInfo* filter = findFilter(name, error);
+    if (!filter) return false;
     filters.push_back(filter);
   }
   if (filters.empty()) {

@@ -34,6 +34,9 @@ const std::vector<FilterInfo>& allFilters();
 /// The filter with this name, or nullptr.
 const FilterInfo* findFilter(const std::string& name);
 
+/// The filter with this name; nullptr with an error listing the known names if there is none.
+const FilterInfo* findFilter(const std::string& name, std::string& error);
+
 /// Parses "a,b,c" or "all" into filters; on an unknown name returns false with a message listing
 /// the known names. "all" excludes the debug views and the reference itself.
 bool parseFilterList(std::vector<const FilterInfo*>& filters, const std::string& list, std::string& error);

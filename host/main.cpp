@@ -53,11 +53,9 @@ struct RenderCommand {
 };
 
 static int runRender(RenderCommand& cmd, const std::string& deviceName) {
-  const FilterInfo* filter = findFilter(cmd.filter);
+  std::string error;
+  const FilterInfo* filter = findFilter(cmd.filter, error);
   if (!filter) {
-    std::string error;
-    std::vector<const FilterInfo*> list;
-    parseFilterList(list, cmd.filter, error);
     std::fprintf(stderr, "texfilter: --filter: %s\n", error.c_str());
     return kExitBadInput;
   }
@@ -79,7 +77,6 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   Device device;
   if (!openDevice(device, deviceName)) return kExitNoDevice;
   Renderer renderer;
-  std::string error;
   if (!createRenderer(renderer, device, scene, scene.width, scene.height, error, filter->family == FilterFamily::Aniso)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return closeDevice(device, kExitBadInput);

@@ -32,7 +32,8 @@ void destroyImage(Image& image, const Device& device);
 VkCommandBuffer beginOneTimeCommands(const Device& device);
 void endOneTimeCommands(const Device& device, VkCommandBuffer commands);
 
-/// Whole-image layout transition (all levels) with a full barrier: simple and enough here.
+/// Whole-image layout transition (all levels) with a full barrier: simple and enough here. The
+/// depth aspect is used when either layout is DEPTH_ATTACHMENT_OPTIMAL.
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to, uint32_t levels = 1);
 
 VkFormat vulkanFormat(TexelFormat format);

@@ -250,6 +250,8 @@ static bool chooseSurfaceFormat(const Device& device, VkSurfaceKHR surface, VkSu
   return false;
 }
 
+static void destroySwapchain(Swapchain& sc, const Device& device);
+
 static bool createSwapchain(Swapchain& sc, const Device& device, VkSurfaceKHR surface, GLFWwindow* window, std::string& error) {
   VkSurfaceCapabilitiesKHR caps;
   VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device.physical, surface, &caps));
@@ -267,7 +269,10 @@ static bool createSwapchain(Swapchain& sc, const Device& device, VkSurfaceKHR su
   }
   extent.width = std::clamp(extent.width, caps.minImageExtent.width, caps.maxImageExtent.width);
   extent.height = std::clamp(extent.height, caps.minImageExtent.height, caps.maxImageExtent.height);
-  if (extent.width == 0 || extent.height == 0) return true; // minimized: no swapchain for now
+  if (extent.width == 0 || extent.height == 0) { // minimized: no swapchain until it has a size again
+    destroySwapchain(sc, device);                  // (the caller has waited for the device)
+    return true;
+  }
 
   VkSwapchainCreateInfoKHR info = {VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
   info.surface = surface;
@@ -620,13 +625,9 @@ int runView(ViewCommand& command, const std::string& deviceName) {
   state.left = filterIndex(state, command.filter);
   state.right = command.split.empty() ? -1 : filterIndex(state, command.split);
   std::string error;
-  for (const std::string* name : {&command.filter, &command.split}) {
-    if ((name == &command.filter || !name->empty()) && !findFilter(*name)) {
-      std::vector<const FilterInfo*> unused;
-      parseFilterList(unused, *name, error); // the message that lists the known names
-      std::fprintf(stderr, "texfilter: view: %s\n", error.c_str());
-      return kExitBadInput;
-    }
+  if (!findFilter(command.filter, error) || (!command.split.empty() && !findFilter(command.split, error))) {
+    std::fprintf(stderr, "texfilter: view: %s\n", error.c_str());
+    return kExitBadInput;
   }
   state.lastRight = state.right;
   if (command.frames < 0) {
