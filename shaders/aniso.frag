@@ -17,9 +17,11 @@
 // texels -> 1 (clamped), through the ramp
 //   t = 0 dark blue (0, 0, 0.5), 0.25 blue (0, 0.5, 1), 0.5 green (0, 1, 0),
 //   t = 0.75 yellow (1, 1, 0), 1 red (1, 0, 0);   0 texels: black.
-// Landmarks: trilinear 8 texels (t = 0.3; 4 when magnifying, t = 0.2), ripmap 4..16
+// Landmarks: trilinear 8 texels (t = 0.3; 4 on a single level, t = 0.2), ripmap 4..16
 // (t = 0.2..0.4), ewa-approx N x 8, ewa up to TF_EWA_MAX_TEXELS = 512 (t = 0.9).
-// Trilinear's cost is the hardware's: 8 texels when D > 0, else 4 (bilinear on level 0).
+// Trilinear's cost is the one classic.frag reports (harnessTrilinearTexels of harness.glsl): 8
+// texels when D blends two levels (0 < D < last level, D not an integer), else 4 (bilinear on one
+// level: magnification, an exact level, or at / past the coarsest level).
 //
 // pc.lodBias is applied to ripmap, ewa and ewa-approx by scaling the derivatives by 2^bias
 // (every log2-based level moves by bias; the ellipse grows with it). Not in lavapipe mode.
@@ -68,7 +70,7 @@ vec4 runFilter(int filterId, vec2 uv, vec2 duvDx, vec2 duvDy, out int texels, ou
   }
   if (filterId == kFilterTrilinear) {
     lod = tf_lod(dx, dy, vec2(textureSize(sceneTexture, 0)));
-    texels = lod > 0.0 ? 8 : 4;
+    texels = harnessTrilinearTexels(lod, textureQueryLevels(sceneTexture));
     return vec4(0.0);
   }
   return vec4(1.0, 0.0, 1.0, 1.0);

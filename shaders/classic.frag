@@ -103,20 +103,17 @@ void main() {
   case kFilterTrilinear: {
     float dq = tf_lod_quantize(d, fractionBits);
     color = tf_trilinear_lambda(sceneTexture, uv, dq, wrap);
-    bool blend = dq > 0.0 && dq < float(levels - 1) && fract(dq) > 0.0;
-    stats = vec2(blend ? 8.0 : 4.0, d);
+    stats = vec2(float(harnessTrilinearTexels(dq, levels)), d);
     break;
   }
   case kFilterTrilinearLod: {
     color = tf_trilinear_lod_lambda(sceneTexture, uv, d);
-    bool blend = d > 0.0 && d < float(levels - 1) && fract(d) > 0.0;
-    stats = vec2(blend ? 8.0 : 4.0, d);
+    stats = vec2(float(harnessTrilinearTexels(d, levels)), d);
     break;
   }
   case kFilterTrilinearGrad: {
     color = tf_trilinear_grad_lambda(sceneTexture, uv, d);
-    bool blend = d > 0.0 && d < float(levels - 1) && fract(d) > 0.0;
-    stats = vec2(blend ? 8.0 : 4.0, d);
+    stats = vec2(float(harnessTrilinearTexels(d, levels)), d);
     break;
   }
   case kFilterDebugLod:

@@ -43,4 +43,13 @@ void harnessDerivatives(vec2 uv, out vec2 duvDx, out vec2 duvDy) {
     tf_derivs_fine(uv, duvDx, duvDy);
 }
 
+// Texels a trilinear lookup at level of detail lambda reads in a chain of `levels` levels, the
+// cost every harness shader reports for trilinear-style filters: 8 when it blends two levels
+// (0 < lambda < levels - 1 with a fractional part), else 4 (bilinear on one level: magnification,
+// an exact integer level, or at / past the end of the chain).
+int harnessTrilinearTexels(float lambda, int levels) {
+  bool blend = lambda > 0.0 && lambda < float(levels - 1) && fract(lambda) > 0.0;
+  return blend ? 8 : 4;
+}
+
 #endif
