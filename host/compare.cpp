@@ -20,6 +20,11 @@
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+static double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 static constexpr int kSheetColumns = 4;    // image, heat map, image, heat map
 static constexpr int kSheetTileWidth = 320;
@@ -186,17 +191,17 @@ static bool writeReport(const std::string& path, const json& report, std::string
 
 /// Renders the filters (and any twin not in the list, for vs_twin) and fills the metrics.
 static bool renderAll(Renderer& renderer, const CompareCommand& c, const std::vector<const FilterInfo*>& filters,
-                      const RenderOutput& reference, std::vector<FilterResult>& results, double start, std::string& error) {
+                      const RenderOutput& reference, std::vector<FilterResult>& results, Clock::time_point start,
+                      std::string& error) {
   std::map<std::string, const RenderOutput*> rendered;
   std::map<std::string, RenderOutput> extraTwins;
   size_t n = filters.size() + 1;
-  auto now = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
   results.resize(filters.size());
   for (size_t i = 0; i < filters.size(); ++i) {
     FilterResult& r = results[i];
     r.filter = filters[i];
     if (!renderOne(renderer, *r.filter, c.common.settings, c.frames, r.output, error)) return false;
-    progress(c, i + 2, n, r.filter->name, r.output.gpuMs, now() - start);
+    progress(c, i + 2, n, r.filter->name, r.output.gpuMs, secondsSince(start));
     if (r.filter->manual && !r.filter->debug) r.texelsPerPixel = meanTexels(r.output.stats);
     r.output.stats = ImageF{}; // not needed any more: keep memory down
     rendered[r.filter->name] = &r.output;
@@ -216,8 +221,7 @@ static bool renderAll(Renderer& renderer, const CompareCommand& c, const std::ve
 }
 
 int runCompare(CompareCommand& c, const std::string& deviceName) {
-  auto start = std::chrono::steady_clock::now();
-  double startSeconds = std::chrono::duration<double>(start.time_since_epoch()).count();
+  Clock::time_point start = Clock::now();
   std::vector<const FilterInfo*> filters;
   std::string error;
   if (!parseFilterList(filters, c.filters, error)) {
@@ -257,11 +261,11 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
     code = fail(kExitBadInput);
   } else {
     progress(c, 1, filters.size() + 1, "supersample", reference.gpuMs,
-             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    if (!renderAll(renderer, c, filters, reference, results, startSeconds, error)) code = fail(kExitBadInput);
+             secondsSince(start));
+    if (!renderAll(renderer, c, filters, reference, results, start, error)) code = fail(kExitBadInput);
   }
   if (code == kExitOk) {
-    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double wall = secondsSince(start);
     json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
     if (!writeOutputs(staging, reference, results, error) || !writeReport(staging + "/report.json", report, error) ||
         !publish(staging, c.outDir, error))
@@ -269,7 +273,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
     else if (!c.quiet)
       std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",
                    c.outDir.c_str(), results.size(), wall,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                   secondsSince(start));
   }
   destroyRenderer(renderer);
   return closeDevice(device, code);

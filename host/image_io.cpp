@@ -129,3 +129,9 @@ bool readImage(ImageF& image, const std::string& path, std::string& error) {
   }
   return true;
 }
+
+OIIO::ImageBuf imageBufView(const ImageF& image) {
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
+  return OIIO::ImageBuf(spec, const_cast<glm::vec4*>(image.pixels.data()));
+}

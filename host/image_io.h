@@ -3,6 +3,8 @@
 
 #include "textures.h"
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <string>
 
 /// Writes a linear-float RGBA image; the format follows the extension (case-insensitive):
@@ -20,3 +22,7 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
 /// as linear. Grey images are expanded to RGB, a missing alpha becomes 1.
 /// Returns false with a message naming the path on error.
 bool readImage(ImageF& image, const std::string& path, std::string& error);
+
+/// An OpenImageIO view of an ImageF's pixels (4 float channels), without a copy: valid while the
+/// image lives and is not resized.
+OIIO::ImageBuf imageBufView(const ImageF& image);

@@ -1,6 +1,8 @@
 // metrics.cpp — image metrics on top of OpenImageIO's ImageBufAlgo.
 #include "metrics.h"
 
+#include "image_io.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -14,11 +16,6 @@ namespace {
 
 // Wraps the ImageF memory (glm::vec4 = 4 contiguous floats) as an OIIO ImageBuf without copying.
 // OIIO only reads it here; the const_cast is for the ImageBuf constructor's signature.
-OIIO::ImageBuf wrap(const ImageF& image) {
-  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
-  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
-  return OIIO::ImageBuf(spec, const_cast<glm::vec4*>(image.pixels.data()));
-}
 
 bool finiteRgb(const glm::vec4& p) {
   return std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b);
@@ -41,7 +38,7 @@ ImageMetrics compareImages(const ImageF& a, const ImageF& b) {
   if (m.pixels == 0) return m;
 
   // RMSE, PSNR, max and mean from OIIO on channels 0..2 (alpha ignored).
-  const OIIO::ImageBuf bufA = wrap(a), bufB = wrap(b);
+  const OIIO::ImageBuf bufA = imageBufView(a), bufB = imageBufView(b);
   const OIIO::ROI rgb(0, a.width, 0, a.height, 0, 1, 0, 3);
   const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(bufA, bufB, 0.0f, 0.0f, rgb);
   m.rmse = r.rms_error;
@@ -76,7 +73,7 @@ DiffStats diffImages(const ImageF& result, const ImageF& reference, const DiffTo
     s.pass = true;
     return s;
   }
-  const OIIO::ImageBuf bufA = wrap(result), bufB = wrap(reference);
+  const OIIO::ImageBuf bufA = imageBufView(result), bufB = imageBufView(reference);
   const OIIO::ROI rgba(0, result.width, 0, result.height, 0, 1, 0, 4);
   const OIIO::ImageBufAlgo::CompareResults r =
       OIIO::ImageBufAlgo::compare(bufA, bufB, tol.fail, tol.fail, rgba);

@@ -255,8 +255,6 @@ static void uploadScene(Renderer& r, const Scene& scene, const TextureData& text
   uploadLevels(r.texture, device, texture.levels, texture.format);
   createImage(r.ripmap, device, ripmap.atlas.width, ripmap.atlas.height, 1, format, usage);
   uploadLevels(r.ripmap, device, {ripmap.atlas}, texture.format);
-  r.ripmapBaseX = base.width;
-  r.ripmapBaseY = base.height;
   r.level0Bytes = base.pixels.size() * texelBytes(texture.format);
   r.textureBytes = mipChainTexels(texture.levels) * texelBytes(texture.format);
   r.ripmapBytes = ripmap.atlas.pixels.size() * texelBytes(texture.format);
@@ -345,7 +343,7 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   pc.viewport = glm::vec2(float(r.width), float(r.height));
   pc.lodBias = s.lodBias;
   pc.maxAniso = s.maxAniso;
-  pc.ripmapBase = glm::ivec2(r.ripmapBaseX, r.ripmapBaseY);
+  pc.ripmapBase = glm::ivec2(r.texture.width, r.texture.height); // level (0, 0) = the texture
   pc.spp = s.spp;
   pc.pixelFilter = s.pixelFilter;
   pc.affineUv = s.affineUv ? 1 : 0;

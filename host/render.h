@@ -37,7 +37,6 @@ struct Renderer {
   uint32_t vertexCount = 0;
   glm::mat4 viewProj = glm::mat4(1.0f);
   int wrapMode = 0;
-  int ripmapBaseX = 0, ripmapBaseY = 0;
   bool hasRipmap = false;
   size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report
   // Targets and readback.

@@ -1,6 +1,8 @@
 // sheet.cpp — contact sheet: resize each tile, paste it into a grid, draw its labels.
 #include "sheet.h"
 
+#include "image_io.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -28,10 +30,6 @@ const std::string& fontName() {
   return name;
 }
 
-OIIO::ImageBuf wrap(const ImageF& image) {
-  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
-  return OIIO::ImageBuf(spec, const_cast<glm::vec4*>(image.pixels.data()));
-}
 
 } // namespace
 
@@ -81,7 +79,7 @@ ImageF contactSheet(const std::vector<SheetTile>& tiles, int columns, int tileWi
 
     // Resize in linear float, paste (opaque).
     const ImageF& img = *tiles[i].image;
-    const OIIO::ImageBuf src = wrap(img);
+    const OIIO::ImageBuf src = imageBufView(img);
     OIIO::ImageBuf scaled;
     if (img.width == tileWidth && img.height == th)
       scaled.copy(src);
