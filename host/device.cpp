@@ -86,7 +86,8 @@ static bool createInstance(Device& device, const DeviceOptions& options, std::st
   return true;
 }
 
-std::vector<std::string> physicalDeviceNames(VkInstance instance) {
+/// The names of all physical devices (for the "no such device" message).
+static std::vector<std::string> physicalDeviceNames(VkInstance instance) {
   uint32_t count = 0;
   vkEnumeratePhysicalDevices(instance, &count, nullptr);
   std::vector<VkPhysicalDevice> devices(count);

@@ -55,5 +55,3 @@ void printDeviceInfo(const Device& device);
 /// "llvmpipe (LLVM 15.0.6, 256 bits) / Mesa 22.3.6": what reports and reference images record.
 std::string deviceDescription(const Device& device);
 
-/// Lists the names of all physical devices (for the "no such device" message).
-std::vector<std::string> physicalDeviceNames(VkInstance instance);

@@ -29,7 +29,6 @@ void createBuffer(Buffer& buffer, const Device& device, VkDeviceSize size, VkBuf
   VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &buffer.memory));
   VK_CHECK(vkBindBufferMemory(device.device, buffer.buffer, buffer.memory, 0));
   if (hostVisible) VK_CHECK(vkMapMemory(device.device, buffer.memory, 0, size, 0, &buffer.mapped));
-  buffer.size = size;
 }
 
 void destroyBuffer(Buffer& buffer, const Device& device) {
@@ -67,7 +66,6 @@ void createImage(Image& image, const Device& device, uint32_t width, uint32_t he
   bool depth = format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D16_UNORM;
   viewInfo.subresourceRange = {VkImageAspectFlags(depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT), 0, levels, 0, 1};
   VK_CHECK(vkCreateImageView(device.device, &viewInfo, nullptr, &image.view));
-  image.format = format;
   image.width = width;
   image.height = height;
   image.levels = levels;
@@ -127,7 +125,8 @@ VkFormat vulkanFormat(TexelFormat format) {
   return VK_FORMAT_UNDEFINED;
 }
 
-std::vector<uint8_t> encodeTexels(const ImageF& image, TexelFormat format) {
+/// Encodes linear float texels into the bytes of the upload format.
+static std::vector<uint8_t> encodeTexels(const ImageF& image, TexelFormat format) {
   size_t count = image.pixels.size();
   if (format == TexelFormat::Float32) {
     std::vector<uint8_t> bytes(count * sizeof(glm::vec4));

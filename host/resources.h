@@ -8,14 +8,12 @@ struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   void* mapped = nullptr; // host-visible buffers stay mapped
-  VkDeviceSize size = 0;
 };
 
 struct Image {
   VkImage image = VK_NULL_HANDLE;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VkImageView view = VK_NULL_HANDLE;
-  VkFormat format = VK_FORMAT_UNDEFINED;
   uint32_t width = 0, height = 0, levels = 1;
 };
 
@@ -41,5 +39,3 @@ VkFormat vulkanFormat(TexelFormat format);
 /// Uploads every level of a mip chain (encoded to the format) and leaves it SHADER_READ_ONLY.
 void uploadLevels(Image& image, const Device& device, const std::vector<ImageF>& levels, TexelFormat format);
 
-/// Encodes linear float texels into the bytes of the upload format.
-std::vector<uint8_t> encodeTexels(const ImageF& image, TexelFormat format);
