@@ -160,16 +160,10 @@ vec4 tf_ewa_clamp(vec4 axes, float max_aniso) {
 
 // The conic (A, B, C, F) at a level: the axes scaled per axis by (level size / base size), plus
 // the +1 reconstruction term in that level's texels.
+// The semi-axis vectors are a Jacobian of the same ellipse, so this is tf_ewa_conic of them.
 vec4 tf_ewa_level_conic(vec4 axes, vec2 scale) {
-  vec2 a = axes.xy * axes.z * scale;               // major semi-axis vector
-  vec2 b = vec2(-axes.y, axes.x) * axes.w * scale; // minor semi-axis vector
-  float suu = a.x * a.x + b.x * b.x + 1.0;
-  float suv = a.x * a.y + b.x * b.y;
-  float svv = a.y * a.y + b.y * b.y + 1.0;
-  float A = svv;
-  float B = -2.0 * suv;
-  float C = suu;
-  return vec4(A, B, C, A * C - 0.25 * B * B);
+  return tf_ewa_conic(axes.xy * axes.z * scale,                // major semi-axis vector
+                      vec2(-axes.y, axes.x) * axes.w * scale); // minor semi-axis vector
 }
 
 // Estimated texels inside a conic: area pi sqrt(F) (sqrt(F) = product of the semi-axes), plus
