@@ -5,6 +5,8 @@
 // use: ivec2 tf_wrap_pair(int i, int n, int mode)                       // (wrap(i), wrap(i + 1))
 // use: int  tf_wrap_next(int wrapped, int next, int n, int mode)         // row scans: no modulo
 // use: ivec2 tf_level_size(sampler2D t, int level)                      // max(1, size0 >> level)
+// use: vec2 tf_finite_clamp(vec2 v, float limit)                        // NaN -> 0, +-limit
+// use: vec2 tf_reduce_uv(vec2 uv, int wrap)                             // finite, period-reduced
 // use: vec4 tf_nearest(sampler2D t, vec2 uv, int level [, int wrap])     // 1 texel
 // use: vec4 tf_bilinear(sampler2D t, vec2 uv, int level [, int wrap])    // 4 texels
 //
@@ -23,7 +25,10 @@
 //   mirror (mirrored repeat) (n - 1) - mirror((i mod 2n) - n), mirror(a) = a >= 0 ? a : -(1 + a).
 //
 // Non-finite or huge uv are made safe (NaN -> 0, texel coordinates clamped to +-2^24) so that
-// texelFetch never gets an out-of-range coordinate.
+// texelFetch never gets an out-of-range coordinate. tf_reduce_uv is the uv step the footprint
+// filters (texfilter/ripmap.glsl, texfilter/ewa.glsl) take first: NaN -> 0, clamped to +-16384,
+// then reduced by the wrap mode's period (repeat: fract(uv); mirror: uv mod 2; clamp: to [-1, 2]),
+// which is exact in the texel indices and keeps float precision for large uv.
 //
 // Options (#define before the #include):
 //   TF_DEFAULT_WRAP   wrap mode of the calls without a wrap argument (default TF_WRAP_REPEAT)
@@ -86,10 +91,26 @@ ivec2 tf_level_size(sampler2D t, int level) {
   return max(textureSize(t, 0) >> level, ivec2(1));
 }
 
+/// v made finite and bounded: NaN components -> 0, the rest (+-Inf included) clamped to
+/// [-limit, limit].
+vec2 tf_finite_clamp(vec2 v, float limit) {
+  v = mix(v, vec2(0.0), isnan(v));
+  return clamp(v, vec2(-limit), vec2(limit));
+}
+
 /// Texel-space coordinate made safe for int conversion: NaN -> 0, clamped to +-2^24.
 vec2 tf_texel_coord(vec2 st) {
-  st = mix(st, vec2(0.0), isnan(st));
-  return clamp(st, vec2(-16777216.0), vec2(16777216.0));
+  return tf_finite_clamp(st, 16777216.0);
+}
+
+/// uv made finite (NaN -> 0, clamped to +-16384) and reduced by the wrap mode's period: fract for
+/// TF_WRAP_REPEAT, mod 2 for TF_WRAP_MIRROR, clamped to [-1, 2] for TF_WRAP_CLAMP (which needs no
+/// more). Exact in the texel indices; keeps float precision for large uv.
+vec2 tf_reduce_uv(vec2 uv, int wrap) {
+  uv = tf_finite_clamp(uv, 16384.0);
+  if (wrap == TF_WRAP_REPEAT) return fract(uv);
+  if (wrap == TF_WRAP_MIRROR) return uv - 2.0 * floor(0.5 * uv);
+  return clamp(uv, vec2(-1.0), vec2(2.0));
 }
 
 /// Nearest texel of `level` at uv: texel floor(uv * size), wrapped. Reads 1 texel.

@@ -66,7 +66,7 @@
 #ifndef TF_EWA_GLSL
 #define TF_EWA_GLSL
 
-#include "texfilter/bilinear.glsl" // tf_wrap, TF_WRAP_*, tf_bilinear
+#include "texfilter/bilinear.glsl" // tf_wrap, TF_WRAP_*, tf_bilinear, tf_reduce_uv
 #include "texfilter/lod.glsl"      // tf_fast_log2 (lavapipe-compatible mode)
 
 #ifndef TF_EWA_ALPHA
@@ -172,16 +172,6 @@ float tf_ewa_estimate(vec4 conic) {
   return 3.14159265 * sqrt(conic.w) + 2.0 * sqrt(conic.x) + 2.0;
 }
 
-// Keeps uv finite and reduced by the wrap mode's period (exact in the texel indices; keeps float
-// precision for large uv).
-vec2 tf_ewa_reduce_uv(vec2 uv, int wrap) {
-  uv = mix(uv, vec2(0.0), isnan(uv));
-  uv = clamp(uv, vec2(-16384.0), vec2(16384.0));
-  if (wrap == TF_WRAP_REPEAT) return fract(uv);
-  if (wrap == TF_WRAP_MIRROR) return uv - 2.0 * floor(0.5 * uv);
-  return clamp(uv, vec2(-1.0), vec2(2.0));
-}
-
 // EWA over one level with the level's conic; reads at most `budget` texels; adds to `texels`.
 vec4 tf_ewa_level(sampler2D t, vec2 uv, int level, vec4 conic, int wrap, int budget,
                   inout int texels) {
@@ -232,7 +222,7 @@ vec4 tf_ewa_level(sampler2D t, vec2 uv, int level, vec4 conic, int wrap, int bud
 vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso, int wrap,
             out int texels, out float lod) {
   texels = 0;
-  uv = tf_ewa_reduce_uv(uv, wrap);
+  uv = tf_reduce_uv(uv, wrap);
   // Convert the derivatives to texels of level 0
   vec2 base = vec2(textureSize(t, 0));
   vec2 jx = duv_dx * (base * float(TF_EWA_RADIUS)); // the image of the radius-R circle
@@ -307,7 +297,7 @@ vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap, o
                      out float lod) {
   texels = 0;
   // uv as lavapipe takes it (no reduction by the period, which would change NPOT levels)
-  uv = clamp(mix(uv, vec2(0.0), isnan(uv)), vec2(-16384.0), vec2(16384.0));
+  uv = tf_finite_clamp(uv, 16384.0);
   vec2 size0 = vec2(textureSize(t, 0));
   vec2 jx = duv_dx * size0;
   vec2 jy = duv_dy * size0;

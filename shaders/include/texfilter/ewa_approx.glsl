@@ -59,7 +59,7 @@
 
 vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso,
                    out int texels, out float lod) {
-  uv = clamp(mix(uv, vec2(0.0), isnan(uv)), vec2(-16384.0), vec2(16384.0));
+  uv = tf_finite_clamp(uv, 16384.0); // texfilter/bilinear.glsl (through texfilter/ewa.glsl)
   // Convert the derivatives to texels of level 0
   vec2 base = vec2(textureSize(t, 0));
   vec2 jx = duv_dx * (base * float(TF_EWA_RADIUS)); // the footprint radius of texfilter/ewa.glsl

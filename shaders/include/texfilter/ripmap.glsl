@@ -44,7 +44,7 @@
 #ifndef TF_RIPMAP_GLSL
 #define TF_RIPMAP_GLSL
 
-#include "texfilter/bilinear.glsl"
+#include "texfilter/bilinear.glsl" // tf_wrap_pair, TF_WRAP_*, tf_reduce_uv
 
 // Atlas origin along one axis of level i of a base size n (i in [0, floor(log2 n)], see the
 // header): the sum of max(1, n >> i') over i' < i.
@@ -112,11 +112,7 @@ vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_si
   ivec2 last = findMSB(n);
   // Keep uv finite and small: NaN -> 0; repeat / mirror reduced by their period (exact in the
   // texel indices, and it keeps float precision for large uv); clamp needs no more than [-1, 2].
-  uv = mix(uv, vec2(0.0), isnan(uv));
-  uv = clamp(uv, vec2(-16384.0), vec2(16384.0));
-  if (wrap == TF_WRAP_REPEAT) uv = fract(uv);
-  else if (wrap == TF_WRAP_MIRROR) uv -= 2.0 * floor(0.5 * uv);
-  else uv = clamp(uv, vec2(-1.0), vec2(2.0));
+  uv = tf_reduce_uv(uv, wrap);
 
   // Choose the x level from the extent along u and the y level from the extent along v
   level = tf_ripmap_level(duv_dx, duv_dy, n);
