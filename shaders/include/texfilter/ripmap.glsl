@@ -99,13 +99,6 @@ vec4 tf_ripmap_fetch(sampler2D atlas, vec3 ax, vec3 ay) {
   return mix(mix(t00, t10, ax.z), mix(t01, t11, ax.z), ay.z);
 }
 
-// Bilinear filtering of ripmap level (i, j) with texelFetch, wrapped in the level's own rectangle.
-// Precondition: for TF_WRAP_REPEAT, uv in [0, 1) (tf_ripmap reduces it first).
-vec4 tf_ripmap_bilinear(sampler2D atlas, vec2 uv, ivec2 base_size, ivec2 ij, int wrap) {
-  ivec2 n = max(base_size, ivec2(1));
-  return tf_ripmap_fetch(atlas, tf_ripmap_axis(uv.x, n.x, ij.x, wrap), tf_ripmap_axis(uv.y, n.y, ij.y, wrap));
-}
-
 vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap,
                out int texels, out vec2 level) {
   ivec2 n = max(base_size, ivec2(1));
