@@ -337,16 +337,20 @@ vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap, o
     int x0 = max(u0, int(floor(mid - halfU)) - 1);
     int x1 = min(u1, int(ceil(mid + halfU)) + 1);
     int ty = tf_wrap(v, size.y, wrap);
+    float bv = b * V;
+    float cv = cc * V * V;
+    int tx = tf_wrap(x0, size.x, wrap);
     for (int u = x0; u <= x1; ++u) {
       float U = float(u) - c.x;
-      float q = (a * U + b * V) * U + cc * V * V;
+      float q = (a * U + bv) * U + cv;
       int qi = int(clamp(q, 0.0, 2048.0));
       if (qi <= 1023) {
         float w = exp(-2.0 * float(qi) / 1023.0); // lavapipe's table entry qi
-        sum += w * texelFetch(t, ivec2(tf_wrap(u, size.x, wrap), ty), level);
+        sum += w * texelFetch(t, ivec2(tx, ty), level);
         wsum += w;
         texels += 1;
       }
+      tx = tf_wrap_next(tx, u + 1, size.x, wrap);
     }
     visited += max(x1 - x0 + 1, 1);
   }
