@@ -86,13 +86,15 @@ vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_ani
   float wsum = 0.0;
 #ifdef TF_EWA_APPROX_SUBGROUP_LOOP
   // A loop bound uniform over the subgroup: every lane stays active in the loop, so the texture
-  // lookups run in uniform control flow; lanes past their own n add zero-weight probes.
+  // lookups run in uniform control flow; lanes past their own n add zero-weight probes at the
+  // centre (s = 0): no fetch far outside the lane's own footprint, whose Inf in a float texture
+  // would make 0 * Inf = NaN.
   int rounds = subgroupMax(n);
 #else
   int rounds = n;
 #endif
   for (int k = 0; k < rounds; ++k) {
-    float s = float(2 * k + 1 - n) / float(n);
+    float s = k < n ? float(2 * k + 1 - n) / float(n) : 0.0;
     float w = k < n ? exp(-float(TF_EWA_APPROX_ALPHA) * s * s) : 0.0;
     sum += w * textureLod(t, uv + s * axis, lod);
     wsum += w;
