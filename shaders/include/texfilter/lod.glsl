@@ -136,12 +136,12 @@ vec2 tf_lod_rho_range(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
 
 /// Anisotropic D (spec "Scale Factor Operation"): log2(rho_max / eta) with
 /// eta = min(rho_max / rho_min, max_aniso); eta is returned too (1 <= eta <= max_aniso: the number
-/// of probes an anisotropic filter takes along the major axis). max_aniso < 1 is taken as 1.
+/// of probes an anisotropic filter takes along the major axis). max_aniso < 1 or NaN is taken as 1.
 float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso, out float eta) {
   vec2 rho_range = tf_lod_rho_range(duv_dx, duv_dy, tex_size);
   float rho_max = rho_range.x;
   float rho_min = rho_range.y;
-  float a = max(max_aniso, 1.0);
+  float a = max_aniso >= 1.0 ? max_aniso : 1.0; // false for NaN (max(NaN, 1) is undefined)
   // Clamp the eccentricity: rho_max / eta = max(rho_min, rho_max / max_aniso).
   float rho = max(rho_min, rho_max / a);
   eta = rho > 0.0 ? clamp(rho_max / rho, 1.0, a) : 1.0;
