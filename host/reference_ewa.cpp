@@ -10,16 +10,14 @@
 
 namespace {
 
-/// The shader's tf_ewa_sanitize: NaN / Inf -> zero footprint; huge -> scaled to 1e8 texels.
+/// The shader's tf_ewa_sanitize: NaN components -> 0, Inf / huge clamped, then scaled to 1e8 texels.
 void sanitize(glm::vec2& jx, glm::vec2& jy) {
-  const float v[4] = {jx.x, jx.y, jy.x, jy.y};
+  float* v[4] = {&jx.x, &jx.y, &jy.x, &jy.y};
   float m = 0.0f;
-  for (float c : v) {
-    if (!(std::fabs(c) < 1e30f)) {
-      jx = jy = glm::vec2(0.0f);
-      return;
-    }
-    m = std::max(m, std::fabs(c));
+  for (float* c : v) {
+    if (std::isnan(*c)) *c = 0.0f;
+    *c = std::clamp(*c, -1e30f, 1e30f);
+    m = std::max(m, std::fabs(*c));
   }
   if (m > 1e8f) {
     jx *= 1e8f / m;
