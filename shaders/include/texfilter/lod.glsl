@@ -2,6 +2,7 @@
 // screen-space uv derivatives, as the lecture defines it and as the Vulkan spec bounds it.
 //
 // use: float tf_lod(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)                  // D = log2 L (lecture)
+// use: float tf_lod_exact(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)            // tf_lod, exact log2
 // use: float tf_lod_max_component(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)    // spec's lower bound
 // use: float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso [, out float eta])
 // use: float tf_anisotropy(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)           // rho_max / rho_min
@@ -31,12 +32,15 @@
 //
 // Degenerate derivatives (horizon, degenerate triangles): a NaN footprint component is treated as
 // 0 (no footprint along it); +-Inf and huge components are clamped to +-TF_LOD_FOOTPRINT_MAX texels;
-// a zero footprint gives TF_LOD_RANGE_MIN. So every function here returns a finite value, never
+// footprint lengths below TF_LOD_RHO_MIN = 2^-32 texels count as 2^-32 (L^2 below its square
+// TF_LOD_L2_MIN = 2^-64), so a zero footprint gives D = -32 before the range clamp: that is
+// TF_LOD_RANGE_MIN with the default range. So every function here returns a finite value, never
 // NaN or Inf. (This relies on isnan() surviving the driver's compiler; SPIR-V has no fast-math
 // unless asked for, so it does on conformant drivers.)
 //
 // Options (#define before the #include; each has a default):
-//   TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX  clamp of every D returned (default -32.0, 32.0)
+//   TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX  clamp of every D returned (default -32.0, 32.0; D never
+//                                       goes below -32, so a lower TF_LOD_RANGE_MIN changes nothing)
 //   TF_LOD_FOOTPRINT_MAX                largest footprint component in texels (default 2^32)
 //   TF_LAVAPIPE_LOD                     if defined, tf_lod() computes log2 as lavapipe does
 //                                       (tf_lod_lavapipe): the piecewise-linear log2 of Mesa's
@@ -65,8 +69,10 @@
 #define TF_LOD_FOOTPRINT_MAX 4294967296.0
 #endif
 
-// Smallest L^2 fed to log2 (log2(0) is undefined in GLSL): 2^-64, i.e. D >= -32. A normal float,
-// so flushing denormals to zero cannot turn it into log2(0).
+// Floors of what is fed to log2 (log2(0) is undefined in GLSL), one D floor of -32 for every
+// function: a footprint length (rho) of at least 2^-32 texels, an L^2 of at least its square 2^-64.
+// Both are normal floats, so flushing denormals to zero cannot turn them into log2(0).
+#define TF_LOD_RHO_MIN 2.3283064e-10
 #define TF_LOD_L2_MIN 5.4210109e-20
 
 /// Piecewise-linear log2 as Mesa's gallivm computes it (lp_build_fast_log2): for x = m * 2^e with
@@ -121,7 +127,7 @@ float tf_lod_max_component(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
   vec2 fx = abs(tf_lod_sanitize(duv_dx * tex_size));
   vec2 fy = abs(tf_lod_sanitize(duv_dy * tex_size));
   float rho = max(max(fx.x, fx.y), max(fy.x, fy.y));
-  return clamp(log2(max(rho, 5.4210109e-20)), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX); // 2^-64
+  return clamp(log2(max(rho, TF_LOD_RHO_MIN)), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX);
 }
 
 /// (rho_max, rho_min): the longer and the shorter of the two derivative vectors' Euclidean
@@ -145,7 +151,7 @@ float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso, out
   // Clamp the eccentricity: rho_max / eta = max(rho_min, rho_max / max_aniso).
   float rho = max(rho_min, rho_max / a);
   eta = rho > 0.0 ? clamp(rho_max / rho, 1.0, a) : 1.0;
-  return clamp(log2(max(rho, 5.4210109e-20)), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX);
+  return clamp(log2(max(rho, TF_LOD_RHO_MIN)), TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX);
 }
 
 float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso) {
