@@ -17,8 +17,9 @@
 // texels -> 1 (clamped), through the ramp
 //   t = 0 dark blue (0, 0, 0.5), 0.25 blue (0, 0.5, 1), 0.5 green (0, 1, 0),
 //   t = 0.75 yellow (1, 1, 0), 1 red (1, 0, 0);   0 texels: black.
-// Landmarks: trilinear 8 texels (t = 0.3; 4 on a single level, t = 0.2), ripmap 4..16
-// (t = 0.2..0.4), ewa-approx N x 8, ewa up to TF_EWA_MAX_TEXELS = 512 (t = 0.9).
+// Landmarks: trilinear 8 texels (t = 0.3; 4 on a single level, t = 0.2), ripmap 4..16 texels
+// of non-zero weight (t = 0.2..0.4; it fetches 16 regardless), ewa-approx N x 8, ewa up to
+// TF_EWA_MAX_TEXELS = 512 (t = 0.9).
 // Trilinear's cost is the one classic.frag reports (harnessTrilinearTexels of harness.glsl): 8
 // texels when D blends two levels (0 < D < last level, D not an integer), else 4 (bilinear on one
 // level: magnification, an exact level, or at / past the coarsest level).

@@ -7,6 +7,7 @@
 void main() {
   vec2 uv = harnessUv();
   outColor = texture(sceneTexture, uv);
-  // Report the LOD the implementation computed (before bias/clamp) and a nominal cost.
+  // Report the LOD the implementation computed (before bias/clamp) and 0 texels: the sampler's
+  // reads are not visible to the shader (compare counts texels of the manual filters only).
   outStats = vec2(0.0, textureQueryLod(sceneTexture, uv).y);
 }

@@ -213,7 +213,10 @@ vec4 tf_ewa_level(sampler2D t, vec2 uv, int level, vec4 conic, int wrap, int bud
   }
   texels += read;
   if (wsum > 0.0) return sum / wsum; // weights normalised
-  // Nothing read (a zero budget): the nearest texel
+  // No weight: unreachable with the defaults. The +1 term makes the row nearest the centre span
+  // more than one texel, the budget is >= 1, and every texel read weighs >= exp(-TF_EWA_ALPHA)
+  // > 0; only a TF_EWA_ALPHA so large that this underflows to 0 (above about 87) gets here.
+  // Then: the nearest texel
   texels += 1;
   ivec2 n = ivec2(floor(c + 0.5));
   return texelFetch(t, ivec2(tf_wrap(n.x, size.x, wrap), tf_wrap(n.y, size.y, wrap)), level);

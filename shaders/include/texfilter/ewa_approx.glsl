@@ -29,9 +29,12 @@
 //
 // Formula: axes (major, minor) of the footprint's ellipse in texels (texfilter/ewa.glsl,
 // tf_ewa_axes: eigenvalues of J J^T), minor widened to major / max_aniso (eccentricity clamp);
-//   N = clamp(ceil(major / minor), 1, TF_EWA_APPROX_MAX_PROBES)   (one probe per minor-axis
-//       diameter along the major axis; no rounding to odd or even: the probes sit at the centres
-//       of N equal cells of the major axis, symmetric about uv for either parity)
+//   N = clamp(ceil(major / minor - 1e-3), 1, TF_EWA_APPROX_MAX_PROBES)   (one probe per
+//       minor-axis diameter along the major axis; the 1e-3 tolerance keeps a ratio that rounding
+//       left just above an integer, such as the clamp's major / (major / max_aniso), at that
+//       integer instead of one probe more, so ratios up to m + 1e-3 take m probes; no rounding to
+//       odd or even: the probes sit at the centres of N equal cells of the major axis, symmetric
+//       about uv for either parity)
 //   probe radius r = major / N  (= minor unless the cap on N binds, then larger: Feline)
 //   lod = log2(r)               (Feline: the level of the probes' isotropic footprint)
 //   probe k = 0 .. N-1 at s_k = (2k + 1 - N) / N along the major semi-axis, in [-1 + 1/N, 1 - 1/N]

@@ -11,7 +11,7 @@
 //   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size);
 //   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap);
 //   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap,
-//                  out int texels, out vec2 level);   // texels read (4..16), the (x, y) level used
+//                  out int texels, out vec2 level);   // texels weighed (4..16), the (x, y) level used
 //   vec2  tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size);   // the (x, y) level, clamped
 //   ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij);                  // atlas origin of level (i, j)
 //   atlas:     the ripmap atlas (level 0 of a sampler2D; the sampler's filter does not matter)
@@ -33,8 +33,9 @@
 //   result = sum over i in {floor(lx), floor(lx)+1}, j in {floor(ly), floor(ly)+1} of
 //            wx(i) wy(j) bilinear_ij(uv),  wx = (1 - fract(lx), fract(lx)), wy likewise.
 //   bilinear_ij wraps its four texel indices in the level's own size, then adds the level's atlas
-//   origin, so a level never bleeds into its neighbours in the atlas. Levels with weight 0 count
-//   as not read (4 texels when magnifying or on exact levels, 16 in general).
+//   origin, so a level never bleeds into its neighbours in the atlas. All 16 texels are fetched
+//   (uniform control flow); the reported count is of those with non-zero weight: 4 when
+//   magnifying or on exact levels, 8 when one axis is exact, 16 in general.
 // Degenerate derivatives (0, NaN, Inf) give level 0 or the last level: always a finite colour.
 //
 // Paper: L. Williams, "Pyramidal Parametrics" (SIGGRAPH 1983) for the mip pyramid and its
@@ -114,8 +115,8 @@ vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_si
   ivec2 i1 = min(i0 + 1, last);
 
   // Blend the four neighbouring levels (quadrilinear). Each axis's coordinates are shared by the
-  // two levels that use it; all four in uniform control flow (a zero weight adds nothing and is
-  // not counted as read).
+  // two levels that use it; all four fetched in uniform control flow (a zero weight adds nothing,
+  // and only levels of non-zero weight are counted).
   vec3 x0 = tf_ripmap_axis(uv.x, n.x, i0.x, wrap), x1 = tf_ripmap_axis(uv.x, n.x, i1.x, wrap);
   vec3 y0 = tf_ripmap_axis(uv.y, n.y, i0.y, wrap), y1 = tf_ripmap_axis(uv.y, n.y, i1.y, wrap);
   vec4 w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
