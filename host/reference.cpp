@@ -11,7 +11,7 @@
 namespace {
 
 constexpr float kL2Min = 5.4210109e-20f;  // 2^-64: smallest L^2 fed to log2 (TF_LOD_L2_MIN)
-constexpr float kRhoMin = 5.4210109e-20f; // 2^-64: smallest rho fed to log2
+constexpr float kRhoMin = 2.3283064e-10f; // 2^-32: smallest rho fed to log2 (lod.glsl TF_LOD_RHO_MIN)
 
 // Footprint component made safe: NaN -> 0, +-Inf and huge -> +-2^32 texels (tf_lod_sanitize).
 float sanitize(float v) {

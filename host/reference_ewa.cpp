@@ -25,7 +25,7 @@ void sanitize(glm::vec2& jx, glm::vec2& jy) {
   }
 }
 
-/// The shader's tf_ewa_reduce_uv: finite, reduced by the wrap mode's period.
+/// The shader's tf_reduce_uv (texfilter/bilinear.glsl): finite, reduced by the wrap mode's period.
 glm::vec2 reduceUv(glm::vec2 uv, WrapMode wrap) {
   for (int k = 0; k < 2; ++k) {
     float& c = uv[k];
