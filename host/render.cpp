@@ -101,15 +101,15 @@ static void createLayouts(Renderer& r) {
   r.descriptorPool = createDescriptorPool(*r.device, uint32_t(allFilters().size()));
 }
 
-/// The specialization constants of harness.glsl (constant_id 0..3).
+/// The specialization constants of harness.glsl (constant_id 0..4).
 struct PipelineKey {
-  int shaderId, emulation, wrapMode, derivMode;
+  int shaderId, emulation, wrapMode, derivMode, ripmapSrgbBytes;
 };
 
 static VkPipeline createPipeline(Renderer& r, VkShaderModule vert, VkShaderModule frag, const PipelineKey& key) {
-  VkSpecializationMapEntry entries[4] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}};
-  static_assert(sizeof(PipelineKey) == 16);
-  VkSpecializationInfo spec = {4, entries, sizeof(key), &key};
+  VkSpecializationMapEntry entries[5] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}, {3, 12, 4}, {4, 16, 4}};
+  static_assert(sizeof(PipelineKey) == 20);
+  VkSpecializationInfo spec = {5, entries, sizeof(key), &key};
   VkPipelineShaderStageCreateInfo stages[2] = {};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main", nullptr};
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main", &spec};
@@ -168,7 +168,7 @@ static bool filterPipeline(Renderer& r, const FilterInfo& filter, const RenderSe
                            std::string& error) {
   // Keyed by what the pipeline is made of (family shader + specialization constants), so filters
   // that differ only in their sampler (the eight hw-*) share one pipeline.
-  PipelineKey constants = {filter.shaderId, s.emulation, r.wrapMode, s.derivMode};
+  PipelineKey constants = {filter.shaderId, s.emulation, r.wrapMode, s.derivMode, int(r.ripmapSrgbBytes)};
   std::string key = std::string(familyShader(filter.family)) + "#" + std::to_string(filter.shaderId) + "#" +
                     std::to_string(s.emulation) + "#" + std::to_string(s.derivMode);
   auto found = r.pipelines.find(key);
@@ -253,7 +253,11 @@ static void uploadScene(Renderer& r, const Scene& scene, const TextureData& text
   VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   createImage(r.texture, device, base.width, base.height, uint32_t(texture.levels.size()), format, usage);
   uploadLevels(r.texture, device, texture.levels, texture.format);
-  createImage(r.ripmap, device, ripmap.atlas.width, ripmap.atlas.height, 1, format, usage);
+  // An sRGB texture's atlas holds the same sRGB bytes in a UNORM format, decoded by the shader
+  // (TF_RIPMAP_SRGB_BYTES): on lavapipe the driver's sRGB texelFetch costs more than the decode.
+  r.ripmapSrgbBytes = texture.format == TexelFormat::Srgb8;
+  VkFormat atlasFormat = r.ripmapSrgbBytes ? vulkanFormat(TexelFormat::Unorm8) : format;
+  createImage(r.ripmap, device, ripmap.atlas.width, ripmap.atlas.height, 1, atlasFormat, usage);
   uploadLevels(r.ripmap, device, {ripmap.atlas}, texture.format);
   r.level0Bytes = base.pixels.size() * texelBytes(texture.format);
   r.textureBytes = mipChainTexels(texture.levels) * texelBytes(texture.format);

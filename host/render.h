@@ -38,6 +38,7 @@ struct Renderer {
   glm::mat4 viewProj = glm::mat4(1.0f);
   int wrapMode = 0;
   bool hasRipmap = false;
+  bool ripmapSrgbBytes = false; // the atlas holds sRGB bytes in a UNORM format (shader decodes)
   size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report
   // Targets and readback.
   Image color, stats, depth;

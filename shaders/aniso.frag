@@ -30,6 +30,7 @@
 #include "harness.glsl"
 
 #include "texfilter/lod.glsl"
+#define TF_RIPMAP_SRGB_BYTES (kRipmapSrgbBytes != 0)
 #include "texfilter/ripmap.glsl"
 #include "texfilter/ewa.glsl"
 // Probe loops bounded per subgroup (uniform control flow: lavapipe samples per lane otherwise).

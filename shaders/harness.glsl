@@ -15,6 +15,9 @@ layout(constant_id = 0) const int kFilterId = 0;
 layout(constant_id = 1) const int kEmulation = 0; // kEmulate* bits of shared.h
 layout(constant_id = 2) const int kWrapMode = 0;  // kWrap* (= TF_WRAP_*) of the scene texture
 layout(constant_id = 3) const int kDerivMode = 0; // kDerivs* (--derivs)
+// 1: ripmapAtlas holds sRGB-encoded bytes in a UNORM format (the scene texture is sRGB); the ripmap
+// decodes them (TF_RIPMAP_SRGB_BYTES).
+layout(constant_id = 4) const int kRipmapSrgbBytes = 0;
 
 layout(set = 0, binding = kBindingTexture) uniform sampler2D sceneTexture;
 layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;

@@ -35,7 +35,7 @@ TF_CONST kDerivsCoarse = 1; // the 2x2 quad's top-left derivatives, as lavapipe'
 
 // Specialization constants of every harness fragment shader (folded at pipeline creation, so
 // the options cost nothing per pixel): constant_id 0 = filter id, 1 = emulation bits, 2 = wrap mode,
-// 3 = derivative mode.
+// 3 = derivative mode, 4 = the ripmap atlas holds sRGB bytes in a UNORM format (shader decodes).
 TF_CONST kEmulateLavapipe = 1;          // bit 0: lavapipe's piecewise-linear log2 for D (classic)
                                         //        and lavapipe's own EWA for ewa (aniso)
 TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction truncated to N bits
@@ -59,6 +59,7 @@ TF_CONST kFilterEwaApprox = 10;
 TF_CONST kFilterDebugCost = 11;
 TF_CONST kFilterSupersample = 12;
 TF_CONST kFilterTrilinearGrad = 13;
+TF_CONST kFilterHardwareLod = 14; // hw-trilinear-lod: textureLod at the sampler's own LOD (hardware.frag)
 
 // Push constants: one block shared by every pipeline (<= 128 bytes, the guaranteed minimum).
 #ifdef __cplusplus

@@ -169,7 +169,9 @@ TEST_F(Gpu, AllFiltersRenderEveryScene) {
 
 // hw-nearest on magnify reproduces the texel colours exactly: at the pixels whose centres are
 // texel centres (144 x 81: 9 x 9 pixels per texel, texel (i, j)'s centre is pixel (9i+4, 9j+4)),
-// and at every pixel at least 0.01 texel away from a texel edge.
+// and at every pixel at least 0.01 texel away from a texel edge. The ripmap (level (0, 0) when
+// magnified) decodes its sRGB bytes itself (texfilter/srgb.glsl): it must be within 1e-5 of the
+// sRGB curve at the texel centres, where lavapipe's own decode is up to 2.3e-4 off.
 TEST_F(Gpu, HwNearestMagnifyTexelCentres) {
   const int w = 144, h = 81;
   SceneSetup setup;
@@ -177,7 +179,7 @@ TEST_F(Gpu, HwNearestMagnifyTexelCentres) {
   const std::vector<ImageF>& levels = setup.levels;
   const std::vector<PixelGeometry>& geometry = setup.geometry;
   Render r(setup.scene, w, h);
-  for (const char* filter : {"hw-nearest", "hw-bilinear", "nearest", "bilinear"}) {
+  for (const char* filter : {"hw-nearest", "hw-bilinear", "nearest", "bilinear", "ripmap"}) {
     RenderOutput out = r.run(filter);
     ASSERT_EQ(out.color.width, w);
     // "Exactly": the 8-bit code of the texel comes back (lavapipe decodes sRGB through its own
@@ -211,7 +213,8 @@ TEST_F(Gpu, HwNearestMagnifyTexelCentres) {
       }
     std::printf("[magnify] %-12s %d texel-centre pixels, %d wrong; %d inner pixels, %d wrong; max |linear - CPU decode| %.6f\n",
                 filter, centres, badCentres, inside, badInside, decodeError);
-    EXPECT_LE(decodeError, 1e-3f) << filter;
+    bool shaderDecode = std::string(filter) == "ripmap";
+    EXPECT_LE(decodeError, shaderDecode ? 1e-5f : 1e-3f) << filter;
     EXPECT_EQ(centres, 16 * 9) << filter;
     EXPECT_EQ(badCentres, 0) << filter << ": texel-centre pixels not exactly the texel colour";
     EXPECT_EQ(badInside, 0) << filter << ": of " << inside << " pixels inside texels";

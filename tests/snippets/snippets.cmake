@@ -8,7 +8,7 @@
 #   snippet_consumer_compute   tests/snippets/consumer_compute.comp: a compute shader (no
 #                              derivatives in that stage) using lod, trilinear, ewa, ewa_approx,
 #                              ripmap and barycentric with -DTF_NO_DERIVATIVES (and _options: with
-#                              the ewa / lod options too)
+#                              the ewa / lod / ripmap options too)
 #   snippet_all_twice          every shaders/include/texfilter/*.glsl (globbed when the test runs,
 #                              so snippets added later are covered) included twice in one shader:
 #                              include guards, no clashing names (all_snippets.cmake)
@@ -56,7 +56,7 @@ add_test(NAME snippet_consumer_compute
           -o ${TEXFILTER_SNIPPET_OUT}/consumer_compute.spv ${src})
 add_test(NAME snippet_consumer_compute_options
   COMMAND ${GLSLANG_VALIDATOR} ${TEXFILTER_SNIPPET_FLAGS} -DTF_NO_DERIVATIVES -DTF_LAVAPIPE_LOD
-          -DTF_EWA_USE_TABLE -DTF_EWA_APPROX_SUBGROUP_LOOP
+          -DTF_EWA_USE_TABLE -DTF_EWA_APPROX_SUBGROUP_LOOP -DTF_RIPMAP_SRGB_BYTES=true
           -o ${TEXFILTER_SNIPPET_OUT}/consumer_compute_options.spv ${src})
 set_tests_properties(snippet_consumer_compute snippet_consumer_compute_options PROPERTIES LABELS "unit;snippets")
 

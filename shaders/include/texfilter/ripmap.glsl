@@ -14,7 +14,8 @@
 //                  out int texels, out vec2 level);   // texels weighed (4..16), the (x, y) level used
 //   vec2  tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size);   // the (x, y) level, clamped
 //   ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij);                  // atlas origin of level (i, j)
-//   atlas:     the ripmap atlas (level 0 of a sampler2D; the sampler's filter does not matter)
+//   atlas:     the ripmap atlas (level 0 of a sampler2D; the sampler's filter does not matter;
+//              sRGB bytes in a UNORM format need TF_RIPMAP_SRGB_BYTES, below)
 //   uv:        normalized texture coordinates of the base image
 //   duv_dx/dy: screen-space derivatives of uv (dFdx(uv), dFdy(uv))
 //   base_size: size of level (0, 0) in texels (the image's size, not the atlas's)
@@ -38,6 +39,14 @@
 //   magnifying or on exact levels, 8 when one axis is exact, 16 in general.
 // Degenerate derivatives (0, NaN, Inf) give level 0 or the last level: always a finite colour.
 //
+// Options (#define before the #include):
+//   TF_RIPMAP_SRGB_BYTES  a bool expression (default false; a specialization constant works): when
+//                         true, the atlas holds sRGB-encoded bytes read through a UNORM format, and
+//                         every texel is decoded with tf_srgb_to_linear (texfilter/srgb.glsl)
+//                         before the blend. Same memory as an sRGB atlas; on lavapipe about 1.3x
+//                         faster than the driver's sRGB texelFetch (see srgb.glsl). Leave it
+//                         false for an sRGB-format atlas (the sampler decodes) or linear data.
+//
 // Paper: L. Williams, "Pyramidal Parametrics" (SIGGRAPH 1983) for the mip pyramid and its
 // trilinear blend, applied per axis; the ripmap's limits (4x memory, axis-aligned footprints only)
 // are discussed with the other anisotropic schemes in McCormack et al., "Feline: Fast Elliptical
@@ -46,6 +55,11 @@
 #define TF_RIPMAP_GLSL
 
 #include "texfilter/bilinear.glsl" // tf_wrap_pair, TF_WRAP_*, tf_reduce_uv
+#include "texfilter/srgb.glsl"     // tf_srgb_to_linear (TF_RIPMAP_SRGB_BYTES)
+
+#ifndef TF_RIPMAP_SRGB_BYTES
+#define TF_RIPMAP_SRGB_BYTES false
+#endif
 
 // Atlas origin along one axis of level i of a base size n (i in [0, floor(log2 n)], see the
 // header): the sum of max(1, n >> i') over i' < i.
@@ -90,13 +104,19 @@ vec3 tf_ripmap_axis(float c, int n, int i, int wrap) {
   return vec3(vec2(pair + origin), st - fl);
 }
 
+// One atlas texel in linear space (decoded here when the atlas holds sRGB bytes).
+vec4 tf_ripmap_texel(sampler2D atlas, ivec2 p) {
+  vec4 c = texelFetch(atlas, p, 0);
+  return TF_RIPMAP_SRGB_BYTES ? tf_srgb_to_linear(c) : c;
+}
+
 // Bilinear filtering of one level from its two axes (tf_ripmap_axis): 4 texelFetch.
 vec4 tf_ripmap_fetch(sampler2D atlas, vec3 ax, vec3 ay) {
   ivec2 x = ivec2(ax.xy), y = ivec2(ay.xy);
-  vec4 t00 = texelFetch(atlas, ivec2(x.x, y.x), 0);
-  vec4 t10 = texelFetch(atlas, ivec2(x.y, y.x), 0);
-  vec4 t01 = texelFetch(atlas, ivec2(x.x, y.y), 0);
-  vec4 t11 = texelFetch(atlas, ivec2(x.y, y.y), 0);
+  vec4 t00 = tf_ripmap_texel(atlas, ivec2(x.x, y.x));
+  vec4 t10 = tf_ripmap_texel(atlas, ivec2(x.y, y.x));
+  vec4 t01 = tf_ripmap_texel(atlas, ivec2(x.x, y.y));
+  vec4 t11 = tf_ripmap_texel(atlas, ivec2(x.y, y.y));
   return mix(mix(t00, t10, ax.z), mix(t01, t11, ax.z), ay.z);
 }
 
