@@ -6,7 +6,7 @@
 
 struct BenchCommand {
   CommonOptions common;
-  std::string filters = "nearest,bilinear,mip-nearest,trilinear,trilinear-lod,ripmap,ewa,ewa-approx";
+  std::string filters = "nearest,bilinear,mip-nearest,trilinear,trilinear-lod,hw-trilinear-lod,ripmap,ewa,ewa-approx";
   int frames = 9;          // timed frames per measurement (median)
   int rounds = 3;          // interleaved rounds; the median of the rounds is reported
   bool anisoSweep = false; // also: cost against max_aniso = 1, 2, 4, 8, 16

@@ -26,6 +26,7 @@ static const std::vector<FilterInfo> kFilters = {
     {"hw-aniso4", "hardware trilinear with maxAnisotropy 4", FilterFamily::Hardware, kFilterHardware, "", aniso(4), false, false, -1},
     {"hw-aniso8", "hardware trilinear with maxAnisotropy 8", FilterFamily::Hardware, kFilterHardware, "", aniso(8), false, false, -1},
     {"hw-aniso16", "hardware trilinear with maxAnisotropy 16", FilterFamily::Hardware, kFilterHardware, "", aniso(16), false, false, -1},
+    {"hw-trilinear-lod", "hw-trilinear with its own LOD passed back through textureLod: what an explicit, per-pixel LOD costs on this device", FilterFamily::Hardware, kFilterHardwareLod, "hw-trilinear", kTrilinear, false, false, -1},
     {"nearest", "manual nearest texel of level 0 (texelFetch)", FilterFamily::Classic, kFilterNearest, "hw-nearest", kTrilinear, true, false, -1},
     {"bilinear", "manual bilinear on level 0 (4 texelFetch, lerp twice in x, once in y)", FilterFamily::Classic, kFilterBilinear, "hw-bilinear", kTrilinear, true, false, -1},
     {"mip-nearest", "manual LOD D = log2 L, bilinear in the nearest level (texelFetch)", FilterFamily::Classic, kFilterMipNearest, "hw-mip-nearest", kTrilinear, true, false, -1},
