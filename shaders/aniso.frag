@@ -1,6 +1,7 @@
 #version 460
 // aniso.frag — the anisotropic filter family of the harness:
-//   kFilterRipmap     ripmap         tf_ripmap on ripmapAtlas (level (0,0) = pc.ripmapBase)
+//   kFilterRipmap     ripmap         tf_ripmap on ripmapAtlas (level (0,0) = pc.ripmapBase; sRGB
+//                                    bytes decoded in the shader when kRipmapSrgbBytes is set)
 //   kFilterEwa        ewa            tf_ewa, eccentricity clamped at pc.maxAniso; with
 //                                    (kEmulation & kEmulateLavapipe) != 0, tf_ewa_lavapipe (lavapipe's own EWA:
 //                                    one truncated level, nearest texels, no clamp)
