@@ -47,38 +47,12 @@ endforeach()
 add_custom_target(texfilter_shaders ALL DEPENDS ${TEXFILTER_SPIRV})
 
 # ---------------------------------------------------------------------------------------------
-# Core: everything that needs no Vulkan device (scenes, textures, CPU references, metrics).
-add_library(texfilter_core STATIC
-  host/scene.cpp
-  host/textures.cpp
-  host/image_io.cpp
-  host/reference.cpp
-  host/reference_ewa.cpp
-  host/metrics.cpp
-  host/sheet.cpp
-)
-target_include_directories(texfilter_core PUBLIC host shaders)
-target_link_libraries(texfilter_core PUBLIC glm::glm PkgConfig::OIIO PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
-target_compile_options(texfilter_core PUBLIC -Wall -Wextra)
-target_compile_definitions(texfilter_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
-
-# GPU side: the thin Vulkan host.
-add_library(texfilter_gpu STATIC
-  host/device.cpp
-  host/resources.cpp
-  host/render.cpp
-  host/filters.cpp
-  host/cli.cpp
-  host/bench.cpp
-  host/compare.cpp
-)
-target_link_libraries(texfilter_gpu PUBLIC texfilter_core Vulkan::Vulkan)
-target_compile_definitions(texfilter_gpu PUBLIC TEXFILTER_SPIRV_DIR="${TEXFILTER_SPIRV_DIR}")
-add_dependencies(texfilter_gpu texfilter_shaders)
-
-add_executable(texfilter host/main.cpp)
-target_link_libraries(texfilter PRIVATE texfilter_gpu)
-# What gets built, decided once here (tests/viewer/viewer.cmake reads the same variables):
+# The host, in three layers (docs/architecture.md); each folder is one target and depends only on
+# the layers before it:
+#   host/core      texfilter_core      scenes, textures, images, metrics, CPU references: no Vulkan
+#   host/gpu       texfilter_gpu       device, resources, filter table, renderer
+#   host/commands  texfilter_commands  the subcommands, and the texfilter executable
+# What gets built, decided once here (host/commands and tests/viewer/viewer.cmake read these):
 #   TEXFILTER_BUILD_VIEWER  texfilter view (GLFW)
 #   TEXFILTER_HOT_RELOAD    the viewer's shader hot reload (glslang's C++ API, glslang-dev)
 set(TEXFILTER_BUILD_VIEWER OFF)
@@ -92,23 +66,14 @@ if(TEXFILTER_VIEWER)
     find_package(glslang CONFIG QUIET)
     if(glslang_FOUND AND TARGET glslang::SPIRV)
       set(TEXFILTER_HOT_RELOAD ON)
+    else()
+      message(STATUS "glslang-dev not found: the viewer is built without hot reload")
     endif()
   endif()
 endif()
-if(TEXFILTER_BUILD_VIEWER)
-  target_sources(texfilter PRIVATE host/viewer.cpp)
-  target_link_libraries(texfilter PRIVATE glfw)
-  target_compile_definitions(texfilter PRIVATE TEXFILTER_SHADER_SOURCE_DIR="${CMAKE_SOURCE_DIR}/shaders")
-  if(TEXFILTER_HOT_RELOAD)
-    target_sources(texfilter PRIVATE host/shader_compiler.cpp)
-    target_link_libraries(texfilter PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
-    target_compile_definitions(texfilter PRIVATE TEXFILTER_HOT_RELOAD=1)
-  else()
-    message(STATUS "glslang-dev not found: the viewer is built without hot reload")
-  endif()
-else()
-  target_sources(texfilter PRIVATE host/viewer_none.cpp)
-endif()
+add_subdirectory(host/core)
+add_subdirectory(host/gpu)
+add_subdirectory(host/commands)
 
 # ---------------------------------------------------------------------------------------------
 

@@ -3,15 +3,15 @@
 // derivatives, bit-identical reruns, the spec's LOD/colour bounds for trilinear, and the CLI's
 // exit codes. One Vulkan device per process (GpuEnvironment); any validation message during a
 // test fails that test.
-#include "device.h"
-#include "filters.h"
-#include "image_io.h"
-#include "metrics.h"
-#include "render.h"
-#include "scene.h"
+#include "gpu/device.h"
+#include "gpu/filters.h"
+#include "core/image_io.h"
+#include "core/metrics.h"
+#include "gpu/render.h"
+#include "core/scene.h"
 #include "shared.h"
 #include "testkit.h"
-#include "textures.h"
+#include "core/textures.h"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 // quantization of the upload, and small image helpers. Not part of the product.
 #pragma once
 
-#include "scene.h"
-#include "textures.h"
+#include "core/scene.h"
+#include "core/textures.h"
 
 #include <glm/glm.hpp>
 

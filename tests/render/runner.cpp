@@ -15,16 +15,16 @@
 // .heat.png (error heat map) and prints their paths and the metrics.
 // --update rewrites ref/<filter>.exr (linear half RGB, zip) and ref/DRIVER, and prints which
 // references changed. Exit: 0 pass, 1 fail, 2 bad case file, 77 skipped (driver or no device).
-#include "device.h"
-#include "filters.h"
-#include "image_io.h"
-#include "metrics.h"
-#include "reference.h"
-#include "render.h"
-#include "scene.h"
+#include "gpu/device.h"
+#include "gpu/filters.h"
+#include "core/image_io.h"
+#include "core/metrics.h"
+#include "core/reference.h"
+#include "gpu/render.h"
+#include "core/scene.h"
 #include "shared.h"
 #include "testkit.h"
-#include "textures.h"
+#include "core/textures.h"
 
 #include <OpenImageIO/imageio.h>
 #include <toml++/toml.h>

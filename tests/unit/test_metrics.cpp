@@ -1,8 +1,8 @@
 // test_metrics.cpp — metrics (OIIO compare, p99, idiff-style diffs), heat maps, image files and
 // contact sheets.
-#include "image_io.h"
-#include "metrics.h"
-#include "sheet.h"
+#include "core/image_io.h"
+#include "core/metrics.h"
+#include "core/sheet.h"
 #include "test_util.h"
 
 #include <OpenImageIO/imagebuf.h>

@@ -1,5 +1,5 @@
 // test_reference.cpp — the CPU reference of the classic filters against values computed by hand.
-#include "reference.h"
+#include "core/reference.h"
 
 #include <gtest/gtest.h>
 

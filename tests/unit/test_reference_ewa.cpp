@@ -1,6 +1,6 @@
 // test_reference_ewa.cpp — the CPU reference of the EWA ellipse and weights (host/reference_ewa.h),
 // which mirrors shaders/include/texfilter/ewa.glsl step by step.
-#include "reference_ewa.h"
+#include "core/reference_ewa.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // test_scene.cpp — scene parsing, its errors (file:line), mesh triangles and the camera matrix.
-#include "scene.h"
+#include "core/scene.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

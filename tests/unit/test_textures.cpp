@@ -1,6 +1,6 @@
 // test_textures.cpp — procedural textures, image files, mip chains and ripmaps.
 #include "test_util.h"
-#include "textures.h"
+#include "core/textures.h"
 
 #include <OpenImageIO/imageio.h>
 

@@ -3,7 +3,7 @@
 // Fails (exit 1) when the file cannot be read, has another size than --size, is blank (its
 // luminance spans less than 0.1 or has no variation), or with --red when it is not mostly red
 // where it is not black (the hot-reload test's probe shader paints the scene red).
-#include "image_io.h"
+#include "core/image_io.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,0 +1,23 @@
+# Commands layer: the subcommands (render in main.cpp, compare, bench, view) and what they share
+# (cli.cpp), and the texfilter executable. Depends on gpu and core.
+add_library(texfilter_commands STATIC
+  cli.cpp
+  compare.cpp
+  bench.cpp
+)
+target_link_libraries(texfilter_commands PUBLIC texfilter_gpu)
+
+add_executable(texfilter main.cpp)
+set_target_properties(texfilter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(texfilter PRIVATE texfilter_commands)
+if(TEXFILTER_BUILD_VIEWER)
+  target_sources(texfilter PRIVATE viewer.cpp)
+  target_link_libraries(texfilter PRIVATE glfw)
+  target_compile_definitions(texfilter PRIVATE TEXFILTER_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
+  if(TEXFILTER_HOT_RELOAD)
+    target_link_libraries(texfilter PRIVATE texfilter_shader_compiler)
+    target_compile_definitions(texfilter PRIVATE TEXFILTER_HOT_RELOAD=1)
+  endif()
+else()
+  target_sources(texfilter PRIVATE viewer_none.cpp)
+endif()

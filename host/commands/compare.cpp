@@ -1,0 +1,280 @@
+// compare.cpp — `texfilter compare`. Renders everything first, then writes every output into a
+// staging folder beside DIR and moves the files in at the end: a failure leaves nothing half-written.
+#include "commands/compare.h"
+
+#include "gpu/filters.h"
+#include "core/image_io.h"
+#include "core/metrics.h"
+#include "shared.h"
+#include "core/sheet.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+static double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+static constexpr int kSheetColumns = 4;    // image, heat map, image, heat map
+static constexpr int kSheetTileWidth = 320;
+
+struct FilterResult {
+  const FilterInfo* filter = nullptr;
+  RenderOutput output;
+  ImageMetrics vsReference;
+  bool hasTwin = false;
+  ImageMetrics vsTwin;
+  double texelsPerPixel = -1.0; // mean over covered pixels; -1 where the filter does not count
+};
+
+/// Mean texels read over the pixels the scene covers (the stats target is cleared to x = -1).
+static double meanTexels(const ImageF& stats) {
+  double sum = 0.0;
+  size_t covered = 0;
+  for (const glm::vec4& s : stats.pixels)
+    if (s.x >= 0.0f) { sum += s.x; covered++; }
+  return covered ? sum / double(covered) : 0.0;
+}
+
+static json metricsJson(const ImageMetrics& m) {
+  // JSON has no infinity: identical images get "psnr": null.
+  json psnr = std::isfinite(m.psnr) ? json(m.psnr) : json(nullptr);
+  return {{"rmse", m.rmse}, {"psnr", psnr}, {"max", m.max}, {"p99", m.p99}, {"non_finite", m.nonFinite}};
+}
+
+static bool prepareOutDir(const std::string& dir, std::string& staging, std::string& error) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    error = "--out " + dir + ": cannot create the folder (" + ec.message() + ")";
+    return false;
+  }
+  staging = (fs::path(dir) / (".staging-" + std::to_string(getpid()))).string();
+  fs::create_directories(staging, ec);
+  if (ec) {
+    error = "--out " + dir + ": folder is not writable (" + ec.message() + ")";
+    return false;
+  }
+  return true;
+}
+
+static bool renderOne(Renderer& renderer, const FilterInfo& filter, const RenderSettings& base, int frames,
+                      RenderOutput& output, std::string& error) {
+  RenderSettings settings = base;
+  settings.time = renderer.device->timestamps;
+  settings.frames = filter.family == FilterFamily::Supersample ? 1 : frames; // the truth is slow: once
+  return renderFilter(renderer, filter, settings, output, error);
+}
+
+static void progress(const CompareCommand& c, size_t i, size_t n, const char* name, double ms, double wall) {
+  if (!c.quiet) std::fprintf(stderr, "compare: [%zu/%zu] %-15s %9.2f ms gpu  (%.1f s)\n", i, n, name, ms, wall);
+}
+
+static std::string subtitle(const FilterResult& r) {
+  char text[128];
+  if (r.filter->debug)
+    std::snprintf(text, sizeof text, "%.2f ms", r.output.gpuMs);
+  else
+    std::snprintf(text, sizeof text, "RMSE %.4f  %.2f ms", r.vsReference.rmse, r.output.gpuMs);
+  return text;
+}
+
+/// The heat maps' colour scale as a tile: error 0 on the left to kHeatMapScaleMax on the right.
+static ImageF heatMapLegend(int width, int height) {
+  ImageF zero = makeImage(width, height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  ImageF ramp = zero;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) ramp.at(x, y) = glm::vec4(glm::vec3(kHeatMapScaleMax * float(x) / float(width - 1)), 1.0f);
+  return errorHeatMap(ramp, zero);
+}
+
+static bool writeOutputs(const std::string& staging, const RenderOutput& reference, const std::vector<FilterResult>& results,
+                         std::string& error) {
+  std::vector<ImageF> heatMaps(results.size());
+  std::vector<SheetTile> tiles;
+  ImageF legend = heatMapLegend(reference.color.width, reference.color.height);
+  char scale[96];
+  std::snprintf(scale, sizeof scale, "|error| 0 (left) .. %.2f (right), linear", kHeatMapScaleMax);
+  tiles.push_back({&reference.color, "supersample (truth)", std::to_string(reference.color.width) + "x" +
+                                                              std::to_string(reference.color.height)});
+  tiles.push_back({&legend, "error heat map scale", scale});
+  for (size_t i = 0; i < results.size(); ++i) {
+    const FilterResult& r = results[i];
+    std::string base = staging + "/" + r.filter->name;
+    if (!writeImage(r.output.color, base + ".png", error) || !writeImage(r.output.color, base + ".exr", error)) return false;
+    if (r.filter->debug) {
+      tiles.push_back({&r.output.color, r.filter->name, subtitle(r)});
+      continue;
+    }
+    heatMaps[i] = errorHeatMap(r.output.color, reference.color);
+    if (!writeImage(heatMaps[i], base + ".err.png", error)) return false;
+    tiles.push_back({&r.output.color, r.filter->name, subtitle(r)});
+    tiles.push_back({&heatMaps[i], std::string(r.filter->name) + " error", ""});
+  }
+  if (!writeImage(reference.color, staging + "/supersample.png", error) ||
+      !writeImage(reference.color, staging + "/supersample.exr", error))
+    return false;
+  ImageF sheet = contactSheet(tiles, kSheetColumns, kSheetTileWidth);
+  return writeImage(sheet, staging + "/sheet.png", error);
+}
+
+static json reportJson(const Scene& scene, const Renderer& renderer, const CompareCommand& c,
+                       const std::vector<FilterResult>& results, double referenceMs, double wallSeconds) {
+  json filters = json::array();
+  for (const FilterResult& r : results) {
+    json entry = {{"name", r.filter->name}, {"gpu_ms", r.output.gpuMs}};
+    entry["vs_reference"] = r.filter->debug ? json(nullptr) : metricsJson(r.vsReference);
+    if (r.hasTwin) {
+      entry["vs_twin"] = metricsJson(r.vsTwin);
+      entry["vs_twin"]["twin"] = r.filter->twin;
+    } else {
+      entry["vs_twin"] = nullptr;
+    }
+    entry["texels_per_pixel"] = r.texelsPerPixel >= 0.0 ? json(r.texelsPerPixel) : json(nullptr);
+    filters.push_back(entry);
+  }
+  const RenderSettings& s = c.common.settings;
+  return {{"scene", scene.name},
+          {"scene_file", scene.path},
+          {"width", renderer.width},
+          {"height", renderer.height},
+          {"device", deviceDescription(*renderer.device)},
+          {"reference", "supersample"},
+          {"spp", s.spp},
+          {"pixel_filter", c.common.pixelFilter},
+          {"reference_gpu_ms", referenceMs},
+          {"derivs", c.common.derivs},
+          {"max_aniso", s.maxAniso},
+          {"lod_bias", s.lodBias},
+          {"affine_uv", s.affineUv},
+          {"memory", {{"level0_bytes", renderer.level0Bytes},
+                      {"mip_chain_bytes", renderer.textureBytes},
+                      {"ripmap_bytes", renderer.ripmapBytes},
+                      {"mip_chain_over_level0", double(renderer.textureBytes) / double(renderer.level0Bytes)},
+                      {"ripmap_over_level0", double(renderer.ripmapBytes) / double(renderer.level0Bytes)}}},
+          {"render_wall_s", wallSeconds}, // rendering and metrics, before the files are written
+          {"filters", filters}};
+}
+
+/// Moves the staged files into DIR (replacing older ones) and removes the staging folder.
+static bool publish(const std::string& staging, const std::string& dir, std::string& error) {
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(staging)) {
+    fs::rename(entry.path(), fs::path(dir) / entry.path().filename(), ec);
+    if (ec) {
+      error = "cannot move " + entry.path().string() + " into " + dir + ": " + ec.message();
+      return false;
+    }
+  }
+  fs::remove_all(staging, ec);
+  return true;
+}
+
+static bool writeReport(const std::string& path, const json& report, std::string& error) {
+  std::ofstream file(path);
+  file << report.dump(2) << "\n";
+  file.close();
+  if (!file) error = path + ": cannot write";
+  return bool(file);
+}
+
+/// Renders the filters (and any twin not in the list, for vs_twin) and fills the metrics.
+static bool renderAll(Renderer& renderer, const CompareCommand& c, const std::vector<const FilterInfo*>& filters,
+                      const RenderOutput& reference, std::vector<FilterResult>& results, Clock::time_point start,
+                      std::string& error) {
+  std::map<std::string, const RenderOutput*> rendered;
+  std::map<std::string, RenderOutput> extraTwins;
+  size_t n = filters.size() + 1;
+  results.resize(filters.size());
+  for (size_t i = 0; i < filters.size(); ++i) {
+    FilterResult& r = results[i];
+    r.filter = filters[i];
+    if (!renderOne(renderer, *r.filter, c.common.settings, c.frames, r.output, error)) return false;
+    progress(c, i + 2, n, r.filter->name, r.output.gpuMs, secondsSince(start));
+    if (r.filter->manual && !r.filter->debug) r.texelsPerPixel = meanTexels(r.output.stats);
+    r.output.stats = ImageF{}; // not needed any more: keep memory down
+    rendered[r.filter->name] = &r.output;
+    if (!r.filter->debug) r.vsReference = compareImages(r.output.color, reference.color);
+  }
+  for (FilterResult& r : results) {
+    if (!r.filter->twin[0]) continue;
+    if (!rendered.count(r.filter->twin)) {
+      RenderOutput& twin = extraTwins[r.filter->twin];
+      if (!renderOne(renderer, *findFilter(r.filter->twin), c.common.settings, 1, twin, error)) return false;
+      rendered[r.filter->twin] = &twin;
+    }
+    r.hasTwin = true;
+    r.vsTwin = compareImages(r.output.color, rendered[r.filter->twin]->color);
+  }
+  return true;
+}
+
+int runCompare(CompareCommand& c, const std::string& deviceName) {
+  Clock::time_point start = Clock::now();
+  std::vector<const FilterInfo*> filters;
+  std::string error;
+  if (!parseFilterList(filters, c.filters, error)) {
+    std::fprintf(stderr, "texfilter: --filters: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
+  Scene scene;
+  if (!loadSceneForCommand(scene, c.common)) return kExitBadInput;
+  std::string staging;
+  if (!prepareOutDir(c.outDir, staging, error)) {
+    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  auto discardStaging = [&] {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+  };
+  auto fail = [&](int code) {
+    discardStaging();
+    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    return code;
+  };
+
+  Device device;
+  if (!openDevice(device, deviceName)) { // openDevice has said why
+    discardStaging();
+    return kExitNoDevice;
+  }
+  Renderer renderer;
+  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error)) return closeDevice(device, fail(kExitBadInput));
+
+  RenderOutput reference;
+  std::vector<FilterResult> results;
+  int code = kExitOk;
+  if (!renderOne(renderer, *findFilter("supersample"), c.common.settings, 1, reference, error)) {
+    code = fail(kExitBadInput);
+  } else {
+    progress(c, 1, filters.size() + 1, "supersample", reference.gpuMs,
+             secondsSince(start));
+    if (!renderAll(renderer, c, filters, reference, results, start, error)) code = fail(kExitBadInput);
+  }
+  if (code == kExitOk) {
+    double wall = secondsSince(start);
+    json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
+    if (!writeOutputs(staging, reference, results, error) || !writeReport(staging + "/report.json", report, error) ||
+        !publish(staging, c.outDir, error))
+      code = fail(kExitFailure);
+    else if (!c.quiet)
+      std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",
+                   c.outDir.c_str(), results.size(), wall,
+                   secondsSince(start));
+  }
+  destroyRenderer(renderer);
+  return closeDevice(device, code);
+}

@@ -1,0 +1,165 @@
+// main.cpp — the command line (DESIGN.md "The command line"): filters, info, render, compare,
+// bench, view. Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
+#include "commands/bench.h"
+#include "commands/cli.h"
+#include "commands/compare.h"
+#include "gpu/filters.h"
+#include "core/image_io.h"
+#include "shared.h"
+#include "commands/viewer.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
+  cmd->add_option("--scene", o.scenePath, "scene file (TOML)")->required();
+  cmd->add_option("--width", o.width, "image width (default: the scene's)")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", o.height, "image height (default: the scene's)")->check(CLI::Range(1, 16384));
+  cmd->add_option("--spp", o.settings.spp, "supersample: N x N samples per pixel (default 16)")->check(CLI::Range(1, 64));
+  cmd->add_option("--pixel-filter", o.pixelFilter, "supersample's pixel filter: box (default) or gaussian (radius 1.5, sigma 0.5)")
+      ->check(CLI::IsMember({"box", "gaussian"}));
+  cmd->add_option("--max-aniso", o.settings.maxAniso, "ewa / ewa-approx eccentricity clamp (default 16)")
+      ->check(CLI::Range(1.0f, 64.0f));
+  cmd->add_option("--lod-bias", o.settings.lodBias, "LOD bias added to D (sampler mipLodBias for hw-*)")
+      ->check(CLI::Range(-16.0f, 16.0f));
+  cmd->add_option("--derivs", o.derivs, "manual filters' derivatives: fine (dFdxFine) or coarse (2x2 quad, as lavapipe)")
+      ->check(CLI::IsMember({"fine", "coarse"}));
+  cmd->add_flag("--affine", o.affine, "interpolate uv affinely in screen space (shows the perspective error)");
+  cmd->add_flag("--emulate-lavapipe", o.emulateLavapipe,
+                "emulate lavapipe's sampler: its piecewise-linear log2 for D; ewa: its EWA (one level, nearest texels, no clamp)");
+  cmd->add_option("--mip-fraction-bits", o.mipFractionBits, "trilinear: truncate the blend fraction to N bits (0 = exact)")
+      ->check(CLI::Range(0, 15));
+}
+
+static int runFilters() {
+  for (const FilterInfo& f : allFilters())
+    std::printf("%-15s %s%s%s\n", f.name, f.description, f.twin[0] ? "  [twin: " : "", f.twin[0] ? (std::string(f.twin) + "]").c_str() : "");
+  return kExitOk;
+}
+
+static int runInfo(const std::string& deviceName) {
+  Device device;
+  if (!openDevice(device, deviceName)) return kExitNoDevice;
+  printDeviceInfo(device);
+  return closeDevice(device, kExitOk);
+}
+
+struct RenderCommand {
+  CommonOptions common;
+  std::string filter;
+  std::string out;
+  std::string costOf;
+};
+
+static int runRender(RenderCommand& cmd, const std::string& deviceName) {
+  std::string error;
+  const FilterInfo* filter = findFilter(cmd.filter, error);
+  if (!filter) {
+    std::fprintf(stderr, "texfilter: --filter: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  if (!hasImageExtension(cmd.out)) {
+    std::fprintf(stderr, "texfilter: --out %s: the name must end in .png (sRGB 8-bit) or .exr (linear half)\n", cmd.out.c_str());
+    return kExitBadInput;
+  }
+  if (!cmd.costOf.empty()) {
+    const FilterInfo* of = findFilter(cmd.costOf);
+    if (!of || !(of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso) || of->debug) {
+      std::fprintf(stderr, "texfilter: --cost-of %s: expected trilinear, ripmap, ewa or ewa-approx\n", cmd.costOf.c_str());
+      return kExitBadInput;
+    }
+    cmd.common.settings.costOf = of->shaderId;
+  }
+  Scene scene;
+  if (!loadSceneForCommand(scene, cmd.common)) return kExitBadInput;
+
+  Device device;
+  if (!openDevice(device, deviceName)) return kExitNoDevice;
+  Renderer renderer;
+  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error, filter->family == FilterFamily::Aniso)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return closeDevice(device, kExitBadInput);
+  }
+  RenderOutput output;
+  int code = kExitOk;
+  if (!renderFilter(renderer, *filter, cmd.common.settings, output, error)) {
+    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    code = kExitBadInput;
+  } else if (!writeImage(output.color, cmd.out, error)) {
+    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    code = kExitBadInput;
+  } else if (cmd.common.settings.time) {
+    std::printf("%s %s %dx%d: %.3f ms (median of %d frames)\n", scene.name.c_str(), filter->name, scene.width,
+                scene.height, output.gpuMs, cmd.common.settings.frames);
+  }
+  destroyRenderer(renderer);
+  return closeDevice(device, code);
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"texfilter: texture filtering by hand, compared with the hardware sampler and the truth"};
+  app.require_subcommand(1);
+  app.fallthrough(); // --device may also follow the subcommand
+  std::string deviceName;
+  app.add_option("--device", deviceName, "pick the Vulkan device whose name contains this (default: lavapipe/CPU)");
+
+  app.add_subcommand("filters", "list filter names with one-line descriptions");
+  app.add_subcommand("info", "the Vulkan device used and its sampler limits");
+
+  RenderCommand render;
+  CLI::App* renderCmd = app.add_subcommand("render", "render a scene with one filter");
+  addCommonOptions(renderCmd, render.common);
+  renderCmd->add_option("--filter", render.filter, "filter name (see `texfilter filters`)")->required();
+  renderCmd->add_option("--out", render.out, "output image: .png (sRGB 8-bit) or .exr (linear half)")->required();
+  renderCmd->add_option("--cost-of", render.costOf, "debug-cost: whose cost (trilinear, ripmap, ewa, ewa-approx)");
+  renderCmd->add_flag("--time", render.common.settings.time, "measure the draw with timestamp queries and print it");
+  renderCmd->add_option("--frames", render.common.settings.frames, "frames drawn (median time; default 1, 7 with --time)")
+      ->check(CLI::Range(1, 32));
+
+  CompareCommand compare;
+  CLI::App* compareCmd = app.add_subcommand("compare", "render filters and the reference; metrics, heat maps, sheet, report");
+  addCommonOptions(compareCmd, compare.common);
+  compareCmd->add_option("--out", compare.outDir, "output folder")->required();
+  compareCmd->add_option("--filters", compare.filters, "comma-separated filter names, or all (default)");
+  compareCmd->add_option("--frames", compare.frames, "timed frames per filter (median; default 5)")->check(CLI::Range(1, 32));
+  compareCmd->add_flag("--quiet", compare.quiet, "no progress lines");
+
+  BenchCommand bench;
+  CLI::App* benchCmd = app.add_subcommand("bench", "draw times of filters against their hardware twins, same run");
+  addCommonOptions(benchCmd, bench.common);
+  benchCmd->add_option("--filters", bench.filters, "comma-separated filter names (default: the manual filters)");
+  benchCmd->add_option("--frames", bench.frames, "timed frames per filter (median; default 9)")->check(CLI::Range(5, 32));
+  benchCmd->add_option("--rounds", bench.rounds, "interleaved rounds (median; default 3)")->check(CLI::Range(1, 15));
+  benchCmd->add_flag("--aniso-sweep", bench.anisoSweep, "also print cost against max_aniso 1, 2, 4, 8, 16");
+
+  ViewCommand view;
+  CLI::App* viewCmd = app.add_subcommand("view", "interactive viewer (GLFW window)");
+  addCommonOptions(viewCmd, view.common);
+  viewCmd->add_option("--filter", view.filter, "first filter (default trilinear)");
+  viewCmd->add_option("--split", view.split, "second filter shown right of the divider");
+  viewCmd->add_option("--frames", view.frames, "run this many frames, then exit");
+  viewCmd->add_option("--screenshot", view.screenshot, "save the last frame (.png)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  if (app.got_subcommand("filters")) return runFilters();
+  if (app.got_subcommand("info")) return runInfo(deviceName);
+  if (*renderCmd) {
+    if (render.common.settings.time && renderCmd->count("--frames") == 0) render.common.settings.frames = 7;
+    return runRender(render, deviceName);
+  }
+  if (*compareCmd) return runCompare(compare, deviceName);
+  if (*benchCmd) return runBench(bench, deviceName);
+  if (*viewCmd) return runView(view, deviceName);
+  return kExitBadInput;
+}

@@ -1,0 +1,98 @@
+// render.h — offscreen rendering of a scene with one filter: upload, pipelines, draw, timing,
+// readback of linear float pixels.
+#pragma once
+
+#include "gpu/filters.h"
+#include "gpu/resources.h"
+#include "core/scene.h"
+
+#include <map>
+#include <string>
+
+struct RenderSettings {
+  float lodBias = 0.0f;     // --lod-bias: sampler mipLodBias for hw-*, added to D for manual filters
+  float maxAniso = 16.0f;   // --max-aniso: eccentricity clamp of ewa / ewa-approx
+  int derivMode = 0;        // kDerivsFine or kDerivsCoarse (--derivs)
+  int spp = 16;             // supersample: spp x spp samples per pixel (--spp)
+  int pixelFilter = 0;      // supersample: kPixelFilterBox or kPixelFilterGaussian (--pixel-filter)
+  bool affineUv = false;    // interpolate uv affinely (the classic error), scene or --affine
+  int emulation = 0;        // kEmulate* bits: --emulate-lavapipe, --mip-fraction-bits
+  int costOf = -1;          // debug-cost: kFilter* whose cost is shown; -1: the filter's default
+  int frames = 1;           // frames drawn; with timing, the median of their draw times is reported
+  bool time = false;        // measure draw time with timestamp queries
+};
+
+struct RenderOutput {
+  ImageF color;             // linear RGBA read back from the RGBA32F target
+  ImageF stats;             // x: texels read per pixel (-1: no geometry), y: LOD D (kNoLod where none)
+  double gpuMs = -1.0;      // median draw time, -1 when not measured
+};
+
+struct Renderer {
+  Device* device = nullptr;
+  int width = 0, height = 0;
+  // Scene resources.
+  Image texture, ripmap;
+  Buffer vertices;
+  uint32_t vertexCount = 0;
+  glm::mat4 viewProj = glm::mat4(1.0f);
+  int wrapMode = 0;
+  bool hasRipmap = false;
+  bool ripmapSrgbBytes = false; // the atlas holds sRGB bytes in a UNORM format (shader decodes)
+  size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report
+  // Targets and readback.
+  Image color, stats, depth;
+  Buffer readback;
+  // Pipeline state.
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+  VkDescriptorPool descriptorPool = VK_NULL_HANDLE; // one set per filter (see filterSets)
+  VkQueryPool queryPool = VK_NULL_HANDLE;
+  VkSampler ripmapSampler = VK_NULL_HANDLE;
+  std::map<std::string, VkShaderModule> shaders;
+  std::map<std::string, VkPipeline> pipelines; // "<family shader>#<specialization constants>"
+  std::map<std::string, VkSampler> samplers;   // by sampler state
+  // One descriptor set per filter, so one command buffer can draw several (the viewer's split);
+  // rewritten only when the filter's sampler changes (a new --lod-bias).
+  struct FilterSet {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkSampler sampler = VK_NULL_HANDLE; // the sampler it was written with
+  };
+  std::map<std::string, FilterSet> filterSets;
+};
+
+/// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
+/// Returns false with an error for bad input (e.g. an unreadable texture) — exit code 2.
+/// withRipmap = false skips building the ripmap atlas (4x the texture's memory; seconds for large
+/// textures): the aniso family's filters then refuse to render.
+bool createRenderer(Renderer& renderer, Device& device, const Scene& scene, int width, int height, std::string& error,
+                    bool withRipmap = true);
+
+void destroyRenderer(Renderer& renderer);
+
+/// Renders one filter and reads back colour and stats. Returns false with an error for settings
+/// the device cannot honour (e.g. coarse derivatives without quad subgroup operations).
+bool renderFilter(Renderer& renderer, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
+                  std::string& error);
+
+/// Records the barriers that make the colour, stats and depth targets drawable (their contents
+/// are discarded): what recordFilterDraw expects before the first draw of a frame.
+void recordTargetsForDrawing(const Renderer& renderer, VkCommandBuffer commands);
+
+/// Records one filter's draw into the caller's command buffer (the viewer's path: no submit, no
+/// timestamps, no readback). Renders with dynamic rendering into `area` of the colour, stats and
+/// depth targets, scissored to it; clear = true clears the area first, false loads what is there.
+/// The camera is renderer.viewProj (set it before recording). Preconditions: colour and stats are
+/// in COLOR_ATTACHMENT_OPTIMAL, depth in DEPTH_ATTACHMENT_OPTIMAL, and no earlier recording of the
+/// same filter is still executing (its descriptor set is rewritten here). Errors as renderFilter.
+bool recordFilterDraw(Renderer& renderer, VkCommandBuffer commands, const FilterInfo& filter,
+                      const RenderSettings& settings, VkRect2D area, bool clear, std::string& error);
+
+/// Replaces the shader module `name` ("classic.frag", "scene.vert", ...) with new SPIR-V (hot
+/// reload): waits for the device to idle, destroys the pipelines built from the old module (they
+/// are rebuilt on next use) and the old module.
+void replaceShader(Renderer& renderer, const std::string& name, const std::vector<uint32_t>& spirv);
+
+/// Folder the SPIR-V is loaded from: $TEXFILTER_SHADER_DIR, then <exe>/../share/texfilter/shaders
+/// (an install), then the build tree.
+std::string shaderDirectory();

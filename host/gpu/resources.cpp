@@ -1,0 +1,174 @@
+// resources.cpp — memory allocation (one allocation per resource: few, large resources here),
+// buffers, images, uploads.
+#include "gpu/resources.h"
+
+#include <cmath>
+#include <cstring>
+
+static uint32_t findMemoryType(const Device& device, uint32_t typeBits, VkMemoryPropertyFlags flags) {
+  VkPhysicalDeviceMemoryProperties props;
+  vkGetPhysicalDeviceMemoryProperties(device.physical, &props);
+  for (uint32_t i = 0; i < props.memoryTypeCount; ++i)
+    if ((typeBits & (1u << i)) && (props.memoryTypes[i].propertyFlags & flags) == flags) return i;
+  vkFatal("findMemoryType", VK_ERROR_OUT_OF_DEVICE_MEMORY, __FILE__, __LINE__);
+}
+
+void createBuffer(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible) {
+  VkBufferCreateInfo info = {VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  VK_CHECK(vkCreateBuffer(device.device, &info, nullptr, &buffer.buffer));
+
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(device.device, buffer.buffer, &req);
+  VkMemoryPropertyFlags flags = hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                            : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+  VkMemoryAllocateInfo alloc = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, flags);
+  VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &buffer.memory));
+  VK_CHECK(vkBindBufferMemory(device.device, buffer.buffer, buffer.memory, 0));
+  if (hostVisible) VK_CHECK(vkMapMemory(device.device, buffer.memory, 0, size, 0, &buffer.mapped));
+}
+
+void destroyBuffer(Buffer& buffer, const Device& device) {
+  if (buffer.buffer) vkDestroyBuffer(device.device, buffer.buffer, nullptr);
+  if (buffer.memory) vkFreeMemory(device.device, buffer.memory, nullptr);
+  buffer = Buffer{};
+}
+
+void createImage(Image& image, const Device& device, uint32_t width, uint32_t height, uint32_t levels,
+                 VkFormat format, VkImageUsageFlags usage) {
+  VkImageCreateInfo info = {VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {width, height, 1};
+  info.mipLevels = levels;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VK_CHECK(vkCreateImage(device.device, &info, nullptr, &image.image));
+
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device.device, image.image, &req);
+  VkMemoryAllocateInfo alloc = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &image.memory));
+  VK_CHECK(vkBindImageMemory(device.device, image.image, image.memory, 0));
+
+  VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  viewInfo.image = image.image;
+  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = format;
+  bool depth = format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D16_UNORM;
+  viewInfo.subresourceRange = {VkImageAspectFlags(depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT), 0, levels, 0, 1};
+  VK_CHECK(vkCreateImageView(device.device, &viewInfo, nullptr, &image.view));
+  image.width = width;
+  image.height = height;
+  image.levels = levels;
+}
+
+void destroyImage(Image& image, const Device& device) {
+  if (image.view) vkDestroyImageView(device.device, image.view, nullptr);
+  if (image.image) vkDestroyImage(device.device, image.image, nullptr);
+  if (image.memory) vkFreeMemory(device.device, image.memory, nullptr);
+  image = Image{};
+}
+
+VkCommandBuffer beginOneTimeCommands(const Device& device) {
+  VkCommandBufferAllocateInfo alloc = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = device.commandPool;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer commands;
+  VK_CHECK(vkAllocateCommandBuffers(device.device, &alloc, &commands));
+  VkCommandBufferBeginInfo begin = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(commands, &begin));
+  return commands;
+}
+
+void endOneTimeCommands(const Device& device, VkCommandBuffer commands) {
+  VK_CHECK(vkEndCommandBuffer(commands));
+  VkSubmitInfo submit = {VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &commands;
+  VK_CHECK(vkQueueSubmit(device.queue, 1, &submit, VK_NULL_HANDLE));
+  VK_CHECK(vkQueueWaitIdle(device.queue));
+  vkFreeCommandBuffers(device.device, device.commandPool, 1, &commands);
+}
+
+void transitionImage(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to, uint32_t levels) {
+  VkImageMemoryBarrier barrier = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  barrier.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+  barrier.oldLayout = from;
+  barrier.newLayout = to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  bool depth = to == VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL || from == VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  barrier.subresourceRange = {VkImageAspectFlags(depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT), 0, levels, 0, 1};
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr,
+                       0, nullptr, 1, &barrier);
+}
+
+VkFormat vulkanFormat(TexelFormat format) {
+  switch (format) {
+  case TexelFormat::Srgb8: return VK_FORMAT_R8G8B8A8_SRGB;
+  case TexelFormat::Unorm8: return VK_FORMAT_R8G8B8A8_UNORM;
+  case TexelFormat::Float32: return VK_FORMAT_R32G32B32A32_SFLOAT;
+  }
+  return VK_FORMAT_UNDEFINED;
+}
+
+/// Encodes linear float texels into the bytes of the upload format.
+static std::vector<uint8_t> encodeTexels(const ImageF& image, TexelFormat format) {
+  size_t count = image.pixels.size();
+  if (format == TexelFormat::Float32) {
+    std::vector<uint8_t> bytes(count * sizeof(glm::vec4));
+    std::memcpy(bytes.data(), image.pixels.data(), bytes.size());
+    return bytes;
+  }
+  std::vector<uint8_t> bytes(count * 4);
+  for (size_t i = 0; i < count; ++i) {
+    const glm::vec4& p = image.pixels[i];
+    for (int c = 0; c < 3; ++c)
+      bytes[i * 4 + c] = quantize8(format == TexelFormat::Srgb8 ? linearToSrgb(p[c]) : p[c]);
+    bytes[i * 4 + 3] = quantize8(p.a); // alpha is never sRGB-encoded
+  }
+  return bytes;
+}
+
+void uploadLevels(Image& image, const Device& device, const std::vector<ImageF>& levels, TexelFormat format) {
+  std::vector<std::vector<uint8_t>> encoded;
+  VkDeviceSize total = 0;
+  for (const ImageF& level : levels) {
+    encoded.push_back(encodeTexels(level, format));
+    total += (encoded.back().size() + 15) & ~VkDeviceSize(15);
+  }
+  Buffer staging;
+  createBuffer(staging, device, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  std::vector<VkBufferImageCopy> copies;
+  VkDeviceSize offset = 0;
+  for (size_t i = 0; i < levels.size(); ++i) {
+    std::memcpy(static_cast<uint8_t*>(staging.mapped) + offset, encoded[i].data(), encoded[i].size());
+    VkBufferImageCopy copy = {};
+    copy.bufferOffset = offset;
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, uint32_t(i), 0, 1};
+    copy.imageExtent = {uint32_t(levels[i].width), uint32_t(levels[i].height), 1};
+    copies.push_back(copy);
+    offset += (encoded[i].size() + 15) & ~VkDeviceSize(15);
+  }
+  VkCommandBuffer commands = beginOneTimeCommands(device);
+  transitionImage(commands, image.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, image.levels);
+  vkCmdCopyBufferToImage(commands, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         uint32_t(copies.size()), copies.data());
+  transitionImage(commands, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                  image.levels);
+  endOneTimeCommands(device, commands);
+  destroyBuffer(staging, device);
+}

@@ -1,0 +1,41 @@
+// resources.h — buffers, images and one-shot command submission over plain structs.
+#pragma once
+
+#include "gpu/device.h"
+#include "core/textures.h"
+
+struct Buffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  void* mapped = nullptr; // host-visible buffers stay mapped
+};
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  uint32_t width = 0, height = 0, levels = 1;
+};
+
+/// Creates a buffer; hostVisible buffers are host-coherent and persistently mapped.
+void createBuffer(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+void destroyBuffer(Buffer& buffer, const Device& device);
+
+/// Creates a device-local 2D image with a view over all its levels.
+void createImage(Image& image, const Device& device, uint32_t width, uint32_t height, uint32_t levels,
+                 VkFormat format, VkImageUsageFlags usage);
+void destroyImage(Image& image, const Device& device);
+
+/// Records into a fresh command buffer, submits it and waits.
+VkCommandBuffer beginOneTimeCommands(const Device& device);
+void endOneTimeCommands(const Device& device, VkCommandBuffer commands);
+
+/// Whole-image layout transition (all levels) with a full barrier: simple and enough here. The
+/// depth aspect is used when either layout is DEPTH_ATTACHMENT_OPTIMAL.
+void transitionImage(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to, uint32_t levels = 1);
+
+VkFormat vulkanFormat(TexelFormat format);
+
+/// Uploads every level of a mip chain (encoded to the format) and leaves it SHADER_READ_ONLY.
+void uploadLevels(Image& image, const Device& device, const std::vector<ImageF>& levels, TexelFormat format);
+

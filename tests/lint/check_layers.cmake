@@ -1,0 +1,31 @@
+# check_layers.cmake — cmake -P script (test "lint_layers", label "unit"):
+#   cmake -DSOURCE_DIR=<source tree> -P check_layers.cmake
+# The host's layers (docs/architecture.md) depend one way: core on nothing, gpu on core,
+# commands on both. Fails on an #include against that direction, on Vulkan in core, and on a
+# host source file over 500 lines (split it along its seams instead).
+set(failures "")
+foreach(layer core gpu commands)
+  file(GLOB sources ${SOURCE_DIR}/host/${layer}/*.cpp ${SOURCE_DIR}/host/${layer}/*.h)
+  foreach(source IN LISTS sources)
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${source})
+    file(STRINGS ${source} includes REGEX "^[ \t]*#[ \t]*include")
+    foreach(line IN LISTS includes)
+      if(layer STREQUAL "core" AND line MATCHES "\"(gpu|commands)/|vulkan")
+        list(APPEND failures "${rel}: the core layer includes ${line}")
+      elseif(layer STREQUAL "gpu" AND line MATCHES "\"commands/")
+        list(APPEND failures "${rel}: the gpu layer includes ${line}")
+      endif()
+    endforeach()
+    file(READ ${source} text)
+    string(REGEX REPLACE "[^\n]" "" newlines "${text}")
+    string(LENGTH "${newlines}" count)
+    if(source MATCHES "\\.cpp$" AND count GREATER 500)
+      list(APPEND failures "${rel}: ${count} lines (at most 500)")
+    endif()
+  endforeach()
+endforeach()
+if(failures)
+  list(JOIN failures "\n  " text)
+  message(FATAL_ERROR "layer check:\n  ${text}")
+endif()
+message(STATUS "host layers: includes run core <- gpu <- commands, no .cpp over 500 lines")
