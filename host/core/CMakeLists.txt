@@ -2,6 +2,8 @@
 # contact sheets, the CPU references of the filters). Depends on no other layer.
 add_library(texfilter_core STATIC
   scene.cpp
+  toml_read.cpp
+  geometry.cpp
   textures.cpp
   image_io.cpp
   reference.cpp

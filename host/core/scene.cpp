@@ -1,209 +1,21 @@
-// scene.cpp — scene files (TOML via toml++): parsing with file:line errors, mesh triangles, camera.
+// scene.cpp — scene files (TOML via toml++): the schema of each table, read with file:line errors
+// (core/toml_read.h); the triangles and the camera matrix are core/geometry.cpp's.
 #include "core/scene.h"
 
-#include <toml++/toml.h>
+#include "core/toml_read.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
-#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
+
+using namespace toml_read;
 
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
 constexpr int kMaxOutputSize = 16384;
 constexpr int kMaxTextureSize = 8192;
 constexpr int kMinSegments = 3;
 constexpr int kMaxSegments = 4096;
-constexpr size_t kMaxShownValue = 40; // longer values are cut in messages
-
-// Where errors go: every message is "source:line: text".
-struct ParseContext {
-  const std::string& source;
-  std::string& error;
-};
-
-bool fail(ParseContext& ctx, int line, const std::string& message) {
-  ctx.error = ctx.source + ":" + std::to_string(line < 1 ? 1 : line) + ": " + message;
-  return false;
-}
-
-int lineOf(const toml::node& node, int fallback) {
-  int line = int(node.source().begin.line);
-  return line > 0 ? line : fallback;
-}
-
-const char* typeName(const toml::node& node) {
-  switch (node.type()) {
-  case toml::node_type::string: return "a string";
-  case toml::node_type::integer: return "an integer";
-  case toml::node_type::floating_point: return "a float";
-  case toml::node_type::boolean: return "a boolean";
-  case toml::node_type::array: return "an array";
-  case toml::node_type::table: return "a table";
-  default: return "a date/time";
-  }
-}
-
-// A string in double quotes, as the scene files write it (toml++ would print a 'literal' string).
-std::string quoteString(const std::string& value) {
-  std::string text = "\"";
-  for (char c : value) {
-    if (c == '"' || c == '\\')
-      text += '\\';
-    text += (unsigned char)c < 0x20 ? '?' : c; // control characters would break the one-line message
-  }
-  return text + "\"";
-}
-
-// The value as TOML text, cut to a readable length.
-std::string showValue(const toml::node& node) {
-  std::string text;
-  if (auto s = node.as_string()) {
-    text = quoteString(s->get());
-  } else {
-    std::ostringstream out;
-    node.visit([&](const auto& n) { out << n; });
-    text = out.str();
-  }
-  if (text.size() > kMaxShownValue)
-    text = text.substr(0, kMaxShownValue) + "...";
-  return text;
-}
-
-// "[camera] fov_y_deg = 190" — the key and its value, as error messages start.
-std::string keyValue(const std::string& what, const toml::node& node) {
-  return what + " = " + showValue(node);
-}
-
-std::string joinNames(std::initializer_list<const char*> names) {
-  std::string text;
-  for (const char* name : names)
-    text += (text.empty() ? "" : ", ") + std::string(name);
-  return text;
-}
-
-// Rejects any key of `table` not in `allowed`: "unknown table" for sub-tables, "unknown key" otherwise.
-bool checkKeys(ParseContext& ctx, const toml::table& table, const std::string& tableName,
-               std::initializer_list<const char*> allowed) {
-  for (auto&& [key, node] : table) {
-    bool known = false;
-    for (const char* name : allowed)
-      known = known || key.str() == name;
-    if (known)
-      continue;
-    int line = lineOf(node, int(key.source().begin.line));
-    std::string prefix = tableName.empty() ? "" : tableName + " ";
-    const char* what = node.is_table() || node.is_array_of_tables() ? "unknown table" : "unknown key";
-    return fail(ctx, line, prefix + std::string(key.str()) + ": " + what + " (expected one of " +
-                               joinNames(allowed) + ")");
-  }
-  return true;
-}
-
-bool readFloat(ParseContext& ctx, const toml::node& node, const std::string& what, float& out) {
-  double value = 0.0;
-  if (auto i = node.as_integer())
-    value = double(i->get());
-  else if (auto f = node.as_floating_point())
-    value = f->get();
-  else
-    return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": expected a number, got " + typeName(node));
-  // Values beyond float range would become inf after the conversion.
-  if (!std::isfinite(value) || std::fabs(value) > double(std::numeric_limits<float>::max()))
-    return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": must be a finite number");
-  out = float(value);
-  return true;
-}
-
-bool readInt(ParseContext& ctx, const toml::node& node, const std::string& what, int lo, int hi, int& out) {
-  auto i = node.as_integer();
-  if (!i)
-    return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": expected an integer, got " + typeName(node));
-  int64_t value = i->get();
-  if (value < lo || value > hi)
-    return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": must be in [" + std::to_string(lo) + ", " +
-                                          std::to_string(hi) + "]");
-  out = int(value);
-  return true;
-}
-
-bool readBool(ParseContext& ctx, const toml::node& node, const std::string& what, bool& out) {
-  auto b = node.as_boolean();
-  if (!b)
-    return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": expected true or false, got " + typeName(node));
-  out = b->get();
-  return true;
-}
-
-bool readString(ParseContext& ctx, const toml::node& node, const std::string& what, std::string& out) {
-  auto s = node.as_string();
-  if (!s)
-    return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": expected a string, got " + typeName(node));
-  out = s->get();
-  return true;
-}
-
-// Reads a string that must be one of `names`; index is its position in the list.
-bool readEnum(ParseContext& ctx, const toml::node& node, const std::string& what,
-              std::initializer_list<const char*> names, int& index) {
-  std::string value;
-  if (!readString(ctx, node, what, value))
-    return false;
-  int i = 0;
-  for (const char* name : names) {
-    if (value == name) {
-      index = i;
-      return true;
-    }
-    ++i;
-  }
-  std::string expected;
-  for (const char* name : names)
-    expected += (expected.empty() ? "\"" : " | \"") + std::string(name) + "\"";
-  return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": expected " + expected);
-}
-
-// Reads an array of exactly n numbers.
-bool readFloats(ParseContext& ctx, const toml::node& node, const std::string& what, int n, float* out) {
-  auto array = node.as_array();
-  if (!array || int(array->size()) != n)
-    return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": expected an array of " + std::to_string(n) +
-                                          " numbers");
-  for (int i = 0; i < n; ++i)
-    if (!readFloat(ctx, (*array)[size_t(i)], what + "[" + std::to_string(i) + "]", out[i]))
-      return false;
-  return true;
-}
-
-bool readVec3(ParseContext& ctx, const toml::node& node, const std::string& what, glm::vec3& out) {
-  return readFloats(ctx, node, what, 3, &out.x);
-}
-
-bool readVec2(ParseContext& ctx, const toml::node& node, const std::string& what, glm::vec2& out) {
-  return readFloats(ctx, node, what, 2, &out.x);
-}
-
-bool requirePositive(ParseContext& ctx, const toml::node& node, const std::string& what, float value) {
-  if (value > 0.0f)
-    return true;
-  return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": must be > 0");
-}
-
-// The table under `key` of the document, or nullptr when absent; a non-table is an error.
-bool getTable(ParseContext& ctx, const toml::table& doc, const char* key, const toml::table*& out) {
-  out = nullptr;
-  const toml::node* node = doc.get(key);
-  if (!node)
-    return true;
-  out = node->as_table();
-  if (!out)
-    return fail(ctx, lineOf(*node, 1), keyValue(key, *node) + ": expected a table [" + key + "]");
-  return true;
-}
 
 bool parseOutput(ParseContext& ctx, const toml::table& t, Scene& scene) {
   if (!checkKeys(ctx, t, "[output]", {"width", "height"}))
@@ -475,20 +287,6 @@ bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
   return true;
 }
 
-void pushVertex(std::vector<Vertex>& out, glm::vec3 position, glm::vec2 uv) {
-  Vertex v = {};
-  v.position = position;
-  v.uv = uv;
-  out.push_back(v);
-}
-
-// Two triangles a-b-c and a-c-d of a quad given counter-clockwise.
-void pushQuad(std::vector<Vertex>& out, const glm::vec3 p[4], const glm::vec2 uv[4]) {
-  const int order[6] = {0, 1, 2, 0, 2, 3};
-  for (int i : order)
-    pushVertex(out, p[i], uv[i]);
-}
-
 } // namespace
 
 bool parseScene(Scene& scene, const std::string& text, const std::string& sourceName, std::string& error) {
@@ -521,69 +319,4 @@ bool loadScene(Scene& scene, const std::string& path, std::string& error) {
     return false;
   }
   return parseScene(scene, text.str(), path, error);
-}
-
-void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh) {
-  switch (mesh.kind) {
-  case MeshKind::Plane: {
-    // y = 0, counter-clockwise seen from above (+y); uv = (x/size + 1/2, z/size + 1/2) * repeat.
-    float h = mesh.size * 0.5f;
-    const glm::vec3 p[4] = {{-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}};
-    glm::vec2 uv[4];
-    for (int i = 0; i < 4; ++i)
-      uv[i] = glm::vec2(p[i].x / mesh.size + 0.5f, p[i].z / mesh.size + 0.5f) * mesh.repeat;
-    // rotate_deg turns the plane (and so its texture) about y: texture axes diagonal to the view.
-    float c = std::cos(glm::radians(mesh.rotateDeg)), s = std::sin(glm::radians(mesh.rotateDeg));
-    glm::vec3 turned[4];
-    for (int i = 0; i < 4; ++i) turned[i] = {c * p[i].x + s * p[i].z, 0.0f, -s * p[i].x + c * p[i].z};
-    pushQuad(triangles, turned, uv);
-    break;
-  }
-  case MeshKind::Quad: {
-    // Corner (s, t) in [0,1]^2 sits at center + (s - 1/2) w U - (t - 1/2) h V with uv = (s, t) * repeat,
-    // so uv (0,0) is at centre - U/2 + V/2; listed bottom-left, bottom-right, top-right, top-left:
-    // counter-clockwise seen from the side U x V points to.
-    glm::vec3 u = glm::normalize(mesh.axisU) * mesh.extent.x;
-    glm::vec3 v = glm::normalize(mesh.axisV) * mesh.extent.y;
-    const glm::vec2 st[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-    glm::vec3 p[4];
-    glm::vec2 uv[4];
-    for (int i = 0; i < 4; ++i) {
-      p[i] = mesh.center + (st[i].x - 0.5f) * u - (st[i].y - 0.5f) * v;
-      uv[i] = st[i] * mesh.repeat;
-    }
-    pushQuad(triangles, p, uv);
-    break;
-  }
-  case MeshKind::Cylinder: {
-    // Around the z axis from z = start to z = start - length; each segment's quad is listed so that
-    // its normal points to the axis (counter-clockwise seen from inside).
-    for (int i = 0; i < mesh.segments; ++i) {
-      float s0 = float(i) / float(mesh.segments), s1 = float(i + 1) / float(mesh.segments);
-      float a0 = 2.0f * kPi * s0, a1 = 2.0f * kPi * s1;
-      glm::vec2 r0 = mesh.radius * glm::vec2(std::cos(a0), std::sin(a0));
-      glm::vec2 r1 = mesh.radius * glm::vec2(std::cos(a1), std::sin(a1));
-      float z0 = mesh.start, z1 = mesh.start - mesh.length;
-      const glm::vec3 p[4] = {{r0, z0}, {r1, z0}, {r1, z1}, {r0, z1}};
-      const glm::vec2 uv[4] = {glm::vec2(s0, 0) * mesh.repeat, glm::vec2(s1, 0) * mesh.repeat,
-                               glm::vec2(s1, 1) * mesh.repeat, glm::vec2(s0, 1) * mesh.repeat};
-      pushQuad(triangles, p, uv);
-    }
-    break;
-  }
-  }
-}
-
-glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect) {
-  glm::mat4 view = glm::lookAtRH(camera.eye, camera.target, camera.up);
-  glm::mat4 proj;
-  if (camera.projection == Projection::Perspective) {
-    proj = glm::perspectiveRH_ZO(glm::radians(camera.fovYDeg), aspect, camera.nearPlane, camera.farPlane);
-  } else {
-    float halfH = camera.orthoHeight * 0.5f, halfW = halfH * aspect;
-    proj = glm::orthoRH_ZO(-halfW, halfW, -halfH, halfH, camera.nearPlane, camera.farPlane);
-  }
-  // Vulkan's clip y points down: flip so that the image is upright with row 0 at the top.
-  proj[1][1] *= -1.0f;
-  return proj * view;
 }

@@ -1,0 +1,91 @@
+// geometry.cpp — what the renderer draws from a scene: the meshes' triangles and the camera matrix.
+#include "core/scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+void pushVertex(std::vector<Vertex>& out, glm::vec3 position, glm::vec2 uv) {
+  Vertex v = {};
+  v.position = position;
+  v.uv = uv;
+  out.push_back(v);
+}
+
+// Two triangles a-b-c and a-c-d of a quad given counter-clockwise.
+void pushQuad(std::vector<Vertex>& out, const glm::vec3 p[4], const glm::vec2 uv[4]) {
+  const int order[6] = {0, 1, 2, 0, 2, 3};
+  for (int i : order)
+    pushVertex(out, p[i], uv[i]);
+}
+
+} // namespace
+
+void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh) {
+  switch (mesh.kind) {
+  case MeshKind::Plane: {
+    // y = 0, counter-clockwise seen from above (+y); uv = (x/size + 1/2, z/size + 1/2) * repeat.
+    float h = mesh.size * 0.5f;
+    const glm::vec3 p[4] = {{-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}};
+    glm::vec2 uv[4];
+    for (int i = 0; i < 4; ++i)
+      uv[i] = glm::vec2(p[i].x / mesh.size + 0.5f, p[i].z / mesh.size + 0.5f) * mesh.repeat;
+    // rotate_deg turns the plane (and so its texture) about y: texture axes diagonal to the view.
+    float c = std::cos(glm::radians(mesh.rotateDeg)), s = std::sin(glm::radians(mesh.rotateDeg));
+    glm::vec3 turned[4];
+    for (int i = 0; i < 4; ++i) turned[i] = {c * p[i].x + s * p[i].z, 0.0f, -s * p[i].x + c * p[i].z};
+    pushQuad(triangles, turned, uv);
+    break;
+  }
+  case MeshKind::Quad: {
+    // Corner (s, t) in [0,1]^2 sits at center + (s - 1/2) w U - (t - 1/2) h V with uv = (s, t) * repeat,
+    // so uv (0,0) is at centre - U/2 + V/2; listed bottom-left, bottom-right, top-right, top-left:
+    // counter-clockwise seen from the side U x V points to.
+    glm::vec3 u = glm::normalize(mesh.axisU) * mesh.extent.x;
+    glm::vec3 v = glm::normalize(mesh.axisV) * mesh.extent.y;
+    const glm::vec2 st[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    glm::vec3 p[4];
+    glm::vec2 uv[4];
+    for (int i = 0; i < 4; ++i) {
+      p[i] = mesh.center + (st[i].x - 0.5f) * u - (st[i].y - 0.5f) * v;
+      uv[i] = st[i] * mesh.repeat;
+    }
+    pushQuad(triangles, p, uv);
+    break;
+  }
+  case MeshKind::Cylinder: {
+    // Around the z axis from z = start to z = start - length; each segment's quad is listed so that
+    // its normal points to the axis (counter-clockwise seen from inside).
+    for (int i = 0; i < mesh.segments; ++i) {
+      float s0 = float(i) / float(mesh.segments), s1 = float(i + 1) / float(mesh.segments);
+      float a0 = 2.0f * kPi * s0, a1 = 2.0f * kPi * s1;
+      glm::vec2 r0 = mesh.radius * glm::vec2(std::cos(a0), std::sin(a0));
+      glm::vec2 r1 = mesh.radius * glm::vec2(std::cos(a1), std::sin(a1));
+      float z0 = mesh.start, z1 = mesh.start - mesh.length;
+      const glm::vec3 p[4] = {{r0, z0}, {r1, z0}, {r1, z1}, {r0, z1}};
+      const glm::vec2 uv[4] = {glm::vec2(s0, 0) * mesh.repeat, glm::vec2(s1, 0) * mesh.repeat,
+                               glm::vec2(s1, 1) * mesh.repeat, glm::vec2(s0, 1) * mesh.repeat};
+      pushQuad(triangles, p, uv);
+    }
+    break;
+  }
+  }
+}
+
+glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect) {
+  glm::mat4 view = glm::lookAtRH(camera.eye, camera.target, camera.up);
+  glm::mat4 proj;
+  if (camera.projection == Projection::Perspective) {
+    proj = glm::perspectiveRH_ZO(glm::radians(camera.fovYDeg), aspect, camera.nearPlane, camera.farPlane);
+  } else {
+    float halfH = camera.orthoHeight * 0.5f, halfW = halfH * aspect;
+    proj = glm::orthoRH_ZO(-halfW, halfW, -halfH, halfH, camera.nearPlane, camera.farPlane);
+  }
+  // Vulkan's clip y points down: flip so that the image is upright with row 0 at the top.
+  proj[1][1] *= -1.0f;
+  return proj * view;
+}
