@@ -1,4 +1,4 @@
-// reference.cpp — CPU reference of lod / wrap / nearest / bilinear / trilinear / barycentric,
+// reference.cpp — CPU reference of lod / wrap / nearest / bilinear / trilinear / ripmap / barycentric,
 // formula for formula as in shaders/include/texfilter/*.glsl (see their headers for sources).
 #include "core/reference.h"
 
@@ -133,20 +133,45 @@ glm::vec4 referenceNearest(const ImageF& image, glm::vec2 uv, WrapMode wrap) {
   return image.at(referenceWrap(i, image.width, wrap), referenceWrap(j, image.height, wrap));
 }
 
-glm::vec4 referenceBilinear(const ImageF& image, glm::vec2 uv, WrapMode wrap) {
-  assert(image.width > 0 && image.height > 0);
+glm::vec2 referenceReduceUv(glm::vec2 uv, WrapMode wrap) {
+  for (int k = 0; k < 2; ++k) {
+    float& c = uv[k];
+    if (std::isnan(c)) c = 0.0f;
+    c = std::clamp(c, -16384.0f, 16384.0f);
+    if (wrap == WrapMode::Repeat)
+      c -= std::floor(c);
+    else if (wrap == WrapMode::Mirror)
+      c -= 2.0f * std::floor(0.5f * c);
+    else
+      c = std::clamp(c, -1.0f, 2.0f);
+  }
+  return uv;
+}
+
+namespace {
+
+// Bilinear of a width x height grid of texels read through fetch(x, y) (wrapped indices).
+template <typename Fetch>
+glm::vec4 bilinearOf(int width, int height, glm::vec2 uv, WrapMode wrap, Fetch&& fetch) {
   // Texel space with centres at integers: st = uv * size - 0.5.
-  float s = texelCoord(uv.x * float(image.width) - 0.5f);
-  float t = texelCoord(uv.y * float(image.height) - 0.5f);
+  float s = texelCoord(uv.x * float(width) - 0.5f);
+  float t = texelCoord(uv.y * float(height) - 0.5f);
   float bs = std::floor(s), bt = std::floor(t);
   float alpha = s - bs, beta = t - bt;
   int i0 = int(bs), j0 = int(bt);
-  int x0 = referenceWrap(i0, image.width, wrap), x1 = referenceWrap(i0 + 1, image.width, wrap);
-  int y0 = referenceWrap(j0, image.height, wrap), y1 = referenceWrap(j0 + 1, image.height, wrap);
+  int x0 = referenceWrap(i0, width, wrap), x1 = referenceWrap(i0 + 1, width, wrap);
+  int y0 = referenceWrap(j0, height, wrap), y1 = referenceWrap(j0 + 1, height, wrap);
   // Lerp twice horizontally, once vertically.
-  glm::vec4 top = glm::mix(image.at(x0, y0), image.at(x1, y0), alpha);
-  glm::vec4 bottom = glm::mix(image.at(x0, y1), image.at(x1, y1), alpha);
+  glm::vec4 top = glm::mix(fetch(x0, y0), fetch(x1, y0), alpha);
+  glm::vec4 bottom = glm::mix(fetch(x0, y1), fetch(x1, y1), alpha);
   return glm::mix(top, bottom, beta);
+}
+
+} // namespace
+
+glm::vec4 referenceBilinear(const ImageF& image, glm::vec2 uv, WrapMode wrap) {
+  assert(image.width > 0 && image.height > 0);
+  return bilinearOf(image.width, image.height, uv, wrap, [&](int x, int y) { return image.at(x, y); });
 }
 
 int referenceMipLevelNearest(float lambda, int levelCount) {
@@ -182,6 +207,45 @@ glm::vec4 referenceTrilinear(const std::vector<ImageF>& levels, glm::vec2 uv, gl
   assert(!levels.empty());
   glm::vec2 size(float(levels[0].width), float(levels[0].height));
   return referenceTrilinear(levels, uv, referenceLod(duvDx, duvDy, size), wrap);
+}
+
+glm::vec2 referenceRipmapLevel(glm::vec2 duvDx, glm::vec2 duvDy, glm::ivec2 baseSize) {
+  glm::ivec2 n = glm::max(baseSize, glm::ivec2(1));
+  glm::vec2 extent = glm::max(glm::abs(duvDx), glm::abs(duvDy)) * glm::vec2(n);
+  glm::vec2 level;
+  for (int k = 0; k < 2; ++k) // false for NaN: level 0
+    level[k] = extent[k] > 1.0f ? std::log2(std::min(extent[k], 1e30f)) : 0.0f;
+  glm::vec2 last(float(glm::findMSB(n.x)), float(glm::findMSB(n.y)));
+  return glm::min(level, last);
+}
+
+glm::vec4 referenceRipmapBilinear(const Ripmap& ripmap, int i, int j, glm::vec2 uv, WrapMode wrap) {
+  assert(i >= 0 && i < ripmap.levelsX && j >= 0 && j < ripmap.levelsY);
+  int ox = ripmap.offsetX[size_t(i)], oy = ripmap.offsetY[size_t(j)];
+  return bilinearOf(ripmap.sizeX[size_t(i)], ripmap.sizeY[size_t(j)], uv, wrap,
+                    [&](int x, int y) { return ripmap.atlas.at(ox + x, oy + y); });
+}
+
+glm::vec4 referenceRipmap(const Ripmap& ripmap, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, WrapMode wrap,
+                          glm::vec2* levelOut, int* texelsOut) {
+  assert(ripmap.levelsX > 0 && ripmap.levelsY > 0);
+  glm::ivec2 base(ripmap.sizeX[0], ripmap.sizeY[0]);
+  glm::ivec2 last(ripmap.levelsX - 1, ripmap.levelsY - 1);
+  uv = referenceReduceUv(uv, wrap);
+  // The x level from the extent along u, the y level from the extent along v.
+  glm::vec2 level = referenceRipmapLevel(duvDx, duvDy, base);
+  glm::ivec2 i0 = glm::ivec2(glm::floor(level));
+  glm::vec2 f = level - glm::vec2(i0);
+  glm::ivec2 i1 = glm::min(i0 + 1, last);
+  // Quadrilinear: the four neighbouring levels, in the shader's order of summation.
+  glm::vec4 w((1.0f - f.x) * (1.0f - f.y), f.x * (1.0f - f.y), (1.0f - f.x) * f.y, f.x * f.y);
+  glm::vec4 sum = w.x * referenceRipmapBilinear(ripmap, i0.x, i0.y, uv, wrap) +
+                  w.y * referenceRipmapBilinear(ripmap, i1.x, i0.y, uv, wrap) +
+                  w.z * referenceRipmapBilinear(ripmap, i0.x, i1.y, uv, wrap) +
+                  w.w * referenceRipmapBilinear(ripmap, i1.x, i1.y, uv, wrap);
+  if (levelOut) *levelOut = level;
+  if (texelsOut) *texelsOut = 4 * ((w.x > 0.0f) + (w.y > 0.0f) + (w.z > 0.0f) + (w.w > 0.0f));
+  return sum;
 }
 
 glm::vec3 referenceBarycentric(glm::vec2 p, glm::vec2 a, glm::vec2 b, glm::vec2 c) {

@@ -1,5 +1,5 @@
-// reference.h — CPU reference of the classic filters, mirroring the snippets
-// shaders/include/texfilter/{lod,bilinear,trilinear,barycentric}.glsl formula for formula (same
+// reference.h — CPU reference of the classic filters and the ripmap, mirroring the snippets
+// shaders/include/texfilter/{lod,bilinear,trilinear,ripmap,barycentric}.glsl formula for formula (same
 // sanitizing of degenerate derivatives, same clamps), for unit tests and for GPU accuracy checks.
 // Free functions over ImageF (textures.h); uv normalized, derivatives in uv per pixel.
 #pragma once
@@ -49,6 +49,10 @@ float referenceLodQuantize(float lambda, int fractionBits);
 /// Spec "Wrapping Operation": texel index i mapped into [0, n). Precondition: n > 0. (tf_wrap)
 int referenceWrap(int i, int n, WrapMode mode);
 
+/// uv made finite (NaN -> 0, clamped to +-16384) and reduced by the wrap mode's period: repeat
+/// uv - floor(uv), mirror uv mod 2, clamp to [-1, 2]. (tf_reduce_uv)
+glm::vec2 referenceReduceUv(glm::vec2 uv, WrapMode wrap);
+
 /// Nearest texel at uv: floor(uv * size), wrapped. (tf_nearest)
 glm::vec4 referenceNearest(const ImageF& image, glm::vec2 uv, WrapMode wrap);
 
@@ -73,6 +77,21 @@ glm::vec4 referenceTrilinear(const std::vector<ImageF>& levels, glm::vec2 uv, fl
 /// Trilinear with lambda = referenceLod(duvDx, duvDy, level-0 size). (tf_trilinear)
 glm::vec4 referenceTrilinear(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx,
                              glm::vec2 duvDy, WrapMode wrap);
+
+/// The (x, y) ripmap level of a footprint: log2 of its texel extent along u and along v
+/// (max(|du/dx|, |du/dy|) * w, likewise v), 0 for extents <= 1, clamped to the last level of each
+/// axis, floor(log2 size). (tf_ripmap_level)
+glm::vec2 referenceRipmapLevel(glm::vec2 duvDx, glm::vec2 duvDy, glm::ivec2 baseSize);
+
+/// Bilinear on ripmap level (i, j) of the atlas, wrapped in the level's own size. uv as given
+/// (reduced by the caller). (tf_ripmap_axis + tf_ripmap_fetch)
+glm::vec4 referenceRipmapBilinear(const Ripmap& ripmap, int i, int j, glm::vec2 uv, WrapMode wrap);
+
+/// The ripmap filter: uv reduced, the (x, y) level from referenceRipmapLevel, the four
+/// neighbouring levels blended with weights (1 - fx, fx) x (1 - fy, fy) (quadrilinear); writes
+/// the level and the texels of non-zero weight (4..16) when asked. (tf_ripmap)
+glm::vec4 referenceRipmap(const Ripmap& ripmap, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, WrapMode wrap,
+                          glm::vec2* levelOut = nullptr, int* texelsOut = nullptr);
 
 /// Barycentric (alpha, beta, gamma) of p in (a, b, c) from signed areas; (1/3, 1/3, 1/3) for a
 /// degenerate triangle. (tf_barycentric)

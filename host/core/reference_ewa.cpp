@@ -25,22 +25,6 @@ void sanitize(glm::vec2& jx, glm::vec2& jy) {
   }
 }
 
-/// The shader's tf_reduce_uv (texfilter/bilinear.glsl): finite, reduced by the wrap mode's period.
-glm::vec2 reduceUv(glm::vec2 uv, WrapMode wrap) {
-  for (int k = 0; k < 2; ++k) {
-    float& c = uv[k];
-    if (std::isnan(c)) c = 0.0f;
-    c = std::clamp(c, -16384.0f, 16384.0f);
-    if (wrap == WrapMode::Repeat)
-      c -= std::floor(c);
-    else if (wrap == WrapMode::Mirror)
-      c -= 2.0f * std::floor(0.5f * c);
-    else
-      c = std::clamp(c, -1.0f, 2.0f);
-  }
-  return uv;
-}
-
 /// Row spans of the scan (shared by ewaScan and ewaSampleLevel): calls visit(x, y, r2) per texel.
 template <typename Visit>
 int scanConic(const EwaConic& k, glm::vec2 c, int budget, Visit&& visit) {
@@ -172,7 +156,7 @@ glm::vec4 ewaSampleLevel(const ImageF& level, glm::vec2 uv, const EwaConic& coni
 glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
                     float maxAniso, WrapMode wrap, EwaStats* stats) {
   assert(!levels.empty());
-  uv = reduceUv(uv, wrap);
+  uv = referenceReduceUv(uv, wrap);
   // Convert the derivatives to texels of level 0: the image of the radius-kEwaRadius circle
   const glm::vec2 base(levels[0].width, levels[0].height);
   glm::vec2 jx = duvDx * base * kEwaRadius, jy = duvDy * base * kEwaRadius;
@@ -215,4 +199,47 @@ glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 d
     stats->lod = lod;
   }
   return color;
+}
+
+EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, float maxAniso) {
+  // uv finite and bounded (tf_finite_clamp(uv, 16384))
+  for (int k = 0; k < 2; ++k) uv[k] = std::isnan(uv[k]) ? 0.0f : std::clamp(uv[k], -16384.0f, 16384.0f);
+  // Convert the derivatives to texels of level 0
+  glm::vec2 jx = duvDx * (base * kEwaRadius), jy = duvDy * (base * kEwaRadius);
+  sanitize(jx, jy);
+
+  // Compute EWA ellipse axes, clamp ellipse eccentricity
+  const EwaAxes axes = ewaClampEccentricity(ewaAxes(jx, jy), maxAniso);
+
+  // Number of probes from the clamped eccentricity, capped; their level from major / N
+  const float ratio = axes.minor > 0.0f ? axes.major / axes.minor : 1.0f;
+  const int n = std::clamp(int(std::ceil(ratio - 1e-3f)), 1, kEwaApproxMaxProbes);
+  const float radius = std::max(axes.major / float(n), axes.minor);
+  EwaApproxPlan plan;
+  plan.lod = radius > 0.0f ? std::log2(radius) : -16.0f;
+
+  // Probes along the major axis with Gaussian weights
+  const glm::vec2 axis = axes.majorDir * axes.major / base; // major semi-axis vector in uv
+  for (int k = 0; k < n; ++k) {
+    const float s = float(2 * k + 1 - n) / float(n);
+    const float w = std::exp(-kEwaApproxAlpha * s * s);
+    plan.probes.push_back({uv + s * axis, w});
+    plan.weightSum += w;
+  }
+  plan.texels = n * (plan.lod > 0.0f ? 8 : 4);
+  return plan;
+}
+
+glm::vec4 ewaApproxSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
+                          float maxAniso, WrapMode wrap, EwaStats* stats) {
+  assert(!levels.empty());
+  const EwaApproxPlan plan =
+      ewaApproxPlan(glm::vec2(levels[0].width, levels[0].height), uv, duvDx, duvDy, maxAniso);
+  glm::vec4 sum(0.0f);
+  for (const EwaApproxProbe& p : plan.probes) sum += p.weight * referenceTrilinear(levels, p.uv, plan.lod, wrap);
+  if (stats) {
+    stats->texels = plan.texels;
+    stats->lod = plan.lod;
+  }
+  return sum / plan.weightSum;
 }

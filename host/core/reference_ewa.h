@@ -1,7 +1,8 @@
 // reference_ewa.h — CPU reference (GLM) of the EWA filter of shaders/include/texfilter/ewa.glsl:
 // Heckbert's ellipse (coefficients, axes, eccentricity clamp, level), the Gaussian weights, the
-// scan of the texels inside the ellipse and an EWA sampler over ImageF mip levels. The same
-// steps in the same order as the shader, so unit tests here pin the shader's formulas.
+// scan of the texels inside the ellipse and an EWA sampler over ImageF mip levels; and of its
+// approximation texfilter/ewa_approx.glsl (trilinear probes along the major axis). The same
+// steps in the same order as the shaders, so unit tests here pin the shaders' formulas.
 //
 // Units: derivatives "in texels" are d(uv)/dx * size and d(uv)/dy * size of level 0.
 // Formula (Heckbert 1989, "Fundamentals of Texture Mapping and Image Warping", 3.5.5):
@@ -46,6 +47,8 @@ struct EwaStats {
 static constexpr float kEwaAlpha = 2.0f;    // TF_EWA_ALPHA
 static constexpr float kEwaRadius = 0.70f;  // TF_EWA_RADIUS: screen-space radius (px) of the footprint circle
 static constexpr int kEwaMaxTexels = 512;   // TF_EWA_MAX_TEXELS: cap on texels per pixel
+static constexpr int kEwaApproxMaxProbes = 8;      // TF_EWA_APPROX_MAX_PROBES
+static constexpr float kEwaApproxAlpha = 2.0f;     // TF_EWA_APPROX_ALPHA
 
 /// Heckbert's coefficients of two derivative vectors in texels, with the +1 reconstruction term
 /// (`reconstruction` = 1; 0 gives the bare footprint, whose F is det(J)^2).
@@ -88,3 +91,31 @@ glm::vec4 ewaSampleLevel(const ImageF& level, glm::vec2 uv, const EwaConic& coni
 /// Precondition: levels is a non-empty mip chain (level k of size max(1, w >> k) x ...).
 glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
                     float maxAniso, WrapMode wrap, EwaStats* stats = nullptr);
+
+/// One trilinear probe of ewa-approx: where (uv) and how much (weight, not normalised).
+struct EwaApproxProbe {
+  glm::vec2 uv = {0.0f, 0.0f};
+  float weight = 0.0f;
+};
+
+/// What tf_ewa_approx looks up: N probes on the major axis of the clamped ellipse, all at one
+/// level of detail `lod` (relative to level 0; textureLod's argument), and the texels it reports.
+struct EwaApproxPlan {
+  std::vector<EwaApproxProbe> probes;
+  float weightSum = 0.0f;
+  float lod = 0.0f;
+  int texels = 0;
+};
+
+/// The probes of tf_ewa_approx for a texture of level-0 size `base` (texels): axes of the
+/// footprint of the radius-kEwaRadius circle, eccentricity clamped at maxAniso,
+/// N = clamp(ceil(major / minor - 1e-3), 1, kEwaApproxMaxProbes), lod = log2(max(major / N,
+/// minor)) (-16 for a zero footprint), probe k at uv + s_k * major axis (uv), s_k = (2k + 1 - N) / N,
+/// weight exp(-kEwaApproxAlpha s_k^2). duvDx / duvDy in uv per pixel.
+EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, float maxAniso);
+
+/// tf_ewa_approx with each probe a trilinear lookup at the plan's lod (referenceTrilinear: the
+/// exact blend fraction and coordinates; a sampler may round both, see the reference checks).
+/// Precondition: levels is a non-empty mip chain.
+glm::vec4 ewaApproxSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
+                          float maxAniso, WrapMode wrap, EwaStats* stats = nullptr);

@@ -3,8 +3,9 @@
 # per group of tests (a gtest filter), so that -j2 runs groups in parallel while each process
 # creates its device once. Included by tests/CMakeLists.txt.
 
-# Shared with the image-diff runner (tests/render): exact per-pixel uv, spec bounds, helpers.
-add_library(texfilter_testkit STATIC ${CMAKE_CURRENT_LIST_DIR}/testkit.cpp)
+# Shared with the image-diff runner (tests/render): exact per-pixel uv, ray casting and the CPU
+# truth (scene_rays.h), spec bounds, helpers.
+add_library(texfilter_testkit STATIC ${CMAKE_CURRENT_LIST_DIR}/testkit.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_rays.cpp)
 target_include_directories(texfilter_testkit PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(texfilter_testkit PUBLIC texfilter_core)
 

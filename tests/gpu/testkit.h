@@ -48,9 +48,14 @@ glm::dvec2 specLodBounds(glm::dvec2 duvDx, glm::dvec2 duvDy, glm::dvec2 texSize,
 /// one in each level (VK-GL-CTS uvwBits: the sub-texel precision). Bilinear is piecewise
 /// bilinear, so its extremes over the coordinate box are at the box corners or where the box
 /// crosses texel-centre lines; the blend is linear in the fraction, so its extremes are at the
-/// fraction's ends. levels: the mip chain as uploaded.
+/// fraction's ends. levels: the mip chain as uploaded. uvError widens the coordinate box by that
+/// many uv units per axis (an uncertain uv; 0: exact).
 void trilinearColorRange(const std::vector<ImageF>& levels, glm::dvec2 uv, double lodMin, double lodMax,
-                         WrapMode wrap, int uvwBits, glm::vec4& lo, glm::vec4& hi);
+                         WrapMode wrap, int uvwBits, glm::vec4& lo, glm::vec4& hi, glm::dvec2 uvError = glm::dvec2(0.0));
+
+/// Per-channel range of bilinear on one level over the texel-space box of half-widths err (texels)
+/// around uv: its extremes lie at the box corners or where the box crosses texel-centre lines.
+void bilinearRange(const ImageF& level, glm::dvec2 uv, glm::dvec2 err, WrapMode wrap, glm::vec4& lo, glm::vec4& hi);
 
 /// The driver part of deviceDescription() that reference images depend on, without the LLVM
 /// vector width ("llvmpipe (LLVM 15.0.6, 128 bits) / Mesa 22.3.6" -> "llvmpipe (LLVM 15.0.6) /

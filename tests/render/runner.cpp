@@ -2,12 +2,14 @@
 //
 //   texfilter_render_case <case-dir> [--update] [--out DIR]
 //
-// Reads <case-dir>/case.toml (format: docs/testing.md), renders every filter it names in-process
-// on the Vulkan device (lavapipe by default; $TEXFILTER_DEVICE picks another, $TEXFILTER_VALIDATION
-// is honoured and any validation message fails the case), then
+// Reads <case-dir>/case.toml (format: docs/testing.md, case_file.h), renders every filter it names
+// in-process on the Vulkan device (lavapipe by default; $TEXFILTER_DEVICE picks another,
+// $TEXFILTER_VALIDATION is honoured and any validation message fails the case), on each of its
+// scenes, then
 //  - counts NaN/Inf pixels (any fails),
-//  - runs the known-answer checks ([[check]]) and the manual-vs-twin checks ([[twin]]): these run
-//    on any driver,
+//  - runs the known-answer checks ([[check]]: fixed answers, the CPU references of
+//    reference_check.h, the CPU truth of truth_check.h) and the manual-vs-twin checks ([[twin]]):
+//    these run on any driver,
 //  - compares each image with ref/<filter>.exr (idiff-style diffImages, the case's tolerance):
 //    only when ref/DRIVER matches the current driver (driverIdentity), otherwise it says so and the
 //    case exits 77 (CTest SKIP_RETURN_CODE) after the other checks passed.
@@ -15,20 +17,24 @@
 // .heat.png (error heat map) and prints their paths and the metrics.
 // --update rewrites ref/<filter>.exr (linear half RGB, zip) and ref/DRIVER, and prints which
 // references changed. Exit: 0 pass, 1 fail, 2 bad case file, 77 skipped (driver or no device).
-#include "gpu/device.h"
-#include "gpu/filters.h"
+#include "case_file.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
 #include "core/reference.h"
-#include "gpu/render.h"
 #include "core/scene.h"
+#include "core/textures.h"
+#include "gpu/device.h"
+#include "gpu/filters.h"
+#include "gpu/render.h"
+#include "reference_check.h"
+#include "scene_rays.h"
 #include "shared.h"
 #include "testkit.h"
-#include "core/textures.h"
+#include "truth_check.h"
 
 #include <OpenImageIO/imageio.h>
-#include <toml++/toml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -48,207 +54,13 @@ namespace {
 
 constexpr int kExitSkip = 77;
 
-struct CheckSpec {
-  std::string kind;   // lod | miplevel | miplevel-blend | color | reference-bilinear | reference-nearest
-  std::string filter;
-  double value = 0.0; // lod; miplevel-blend: the fractional level
-  int level = 0;      // miplevel
-  glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
-  double eps = 1e-4;
-};
-
-struct TwinSpec {
-  std::string filter, against;
-  RenderSettings settings, againstSettings;
-  std::string label;          // for messages: "trilinear(coarse) vs hw-trilinear"
-  double maxAbs = -1.0;       // largest |a - b| allowed (linear); < 0: not checked
-  double psnrMin = -1.0;      // PSNR >= this (dB)
-  double within = -1.0;       // with withinFraction: at least that fraction of pixels has a
-  double withinFraction = -1.0; //   max-channel error <= within
-  bool report = false;        // report = true: no criterion, only printed (and checked finite)
-};
-
-struct CaseSpec {
-  fs::path dir;
-  std::string name, description, scene;
-  int width = 128, height = 72;
-  std::vector<std::string> filters; // image-diff filters (ref/<filter>.exr)
-  RenderSettings settings;
-  DiffTolerance tolerance;
-  std::map<std::string, DiffTolerance> filterTolerance;
-  std::vector<CheckSpec> checks;
-  std::vector<TwinSpec> twins;
-};
-
-bool caseError(std::string& error, const fs::path& file, const toml::node& node, const std::string& message) {
-  error = file.string() + ":" + std::to_string(node.source().begin.line) + ": " + message;
-  return false;
-}
-
-bool parseSettings(RenderSettings& s, const toml::table& t, const fs::path& file, std::string& error) {
-  for (auto&& [key, node] : t) {
-    std::string k(key.str());
-    if (k == "derivs") {
-      std::string v = node.value_or(std::string());
-      if (v == "fine") s.derivMode = 0;
-      else if (v == "coarse") s.derivMode = 1;
-      else return caseError(error, file, node, "derivs: expected \"fine\" or \"coarse\"");
-    } else if (k == "lod_bias") s.lodBias = float(node.value_or(0.0));
-    else if (k == "max_aniso") s.maxAniso = float(node.value_or(16.0));
-    else if (k == "spp") s.spp = int(node.value_or(int64_t(16)));
-    else if (k == "emulate_lavapipe") {
-      s.emulation &= ~tf::kEmulateLavapipe;
-      if (node.value_or(false)) s.emulation |= tf::kEmulateLavapipe;
-    } else if (k == "mip_fraction_bits") {
-      int bits = int(node.value_or(int64_t(0)));
-      if (bits < 0 || bits > 15) return caseError(error, file, node, "mip_fraction_bits: expected 0..15");
-      s.emulation = (s.emulation & ~(15 << tf::kEmulateFractionShift)) | (bits << tf::kEmulateFractionShift);
-    }
-    else if (k == "affine") s.affineUv = node.value_or(false);
-    else if (k == "cost_of") {
-      const FilterInfo* f = findFilter(node.value_or(std::string()));
-      if (!f) return caseError(error, file, node, "cost_of: unknown filter");
-      s.costOf = f->shaderId;
-    } else return caseError(error, file, node, "unknown option '" + k + "'");
-  }
-  return true;
-}
-
-bool parseTolerance(DiffTolerance& tol, const toml::table& t, const fs::path& file, std::string& error) {
-  for (auto&& [key, node] : t) {
-    std::string k(key.str());
-    if (node.is_table()) continue; // per-filter overrides, read by the caller
-    std::optional<double> v = node.value<double>();
-    if (!v) return caseError(error, file, node, "tolerance." + k + ": expected a number");
-    if (k == "fail") tol.fail = float(*v);
-    else if (k == "failpercent") tol.failPercent = *v;
-    else if (k == "hardfail") tol.hardFail = float(*v);
-    else return caseError(error, file, node, "unknown tolerance key '" + k + "'");
-  }
-  return true;
-}
-
-bool knownFilter(const std::string& name, const fs::path& file, const toml::node& node, std::string& error) {
-  if (findFilter(name)) return true;
-  return caseError(error, file, node, "unknown filter '" + name + "'");
-}
-
-bool loadCase(CaseSpec& c, const fs::path& dir, std::string& error) {
-  c.dir = dir;
-  c.name = dir.filename().string();
-  fs::path file = dir / "case.toml";
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    error = file.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description());
-    return false;
-  }
-  for (auto&& [key, node] : root) {
-    std::string k(key.str());
-    if (k == "description") c.description = node.value_or(std::string());
-    else if (k == "label") {} // read by render.cmake
-    else if (k == "scene") c.scene = node.value_or(std::string());
-    else if (k == "width") c.width = int(node.value_or(int64_t(0)));
-    else if (k == "height") c.height = int(node.value_or(int64_t(0)));
-    else if (k == "filters") {
-      const toml::array* a = node.as_array();
-      if (!a) return caseError(error, file, node, "filters: expected an array of filter names");
-      for (auto&& f : *a) {
-        std::string name = f.value_or(std::string());
-        if (!knownFilter(name, file, f, error)) return false;
-        c.filters.push_back(name);
-      }
-    } else if (k == "options") {
-      if (!node.is_table() || !parseSettings(c.settings, *node.as_table(), file, error))
-        return error.empty() ? caseError(error, file, node, "options: expected a table") : false;
-    } else if (k == "tolerance") {
-      if (!node.is_table()) return caseError(error, file, node, "tolerance: expected a table");
-      if (!parseTolerance(c.tolerance, *node.as_table(), file, error)) return false;
-    } else if (k == "check" || k == "twin") {
-      // read below, after options and tolerance (TOML tables may come in any order)
-    } else return caseError(error, file, node, "unknown key '" + k + "'");
-  }
-  if (c.scene.empty()) return caseError(error, file, root, "scene: missing");
-  if (c.width < 1 || c.height < 1 || c.width > 4096 || c.height > 4096)
-    return caseError(error, file, root, "width/height: expected 1..4096");
-  if (const toml::table* tol = root["tolerance"].as_table())
-    for (auto&& [key, node] : *tol)
-      if (node.is_table()) {
-        if (!knownFilter(std::string(key.str()), file, node, error)) return false;
-        DiffTolerance t = c.tolerance;
-        if (!parseTolerance(t, *node.as_table(), file, error)) return false;
-        c.filterTolerance[std::string(key.str())] = t;
-      }
-  if (const toml::array* checks = root["check"].as_array())
-    for (auto&& n : *checks) {
-      const toml::table* t = n.as_table();
-      if (!t) return caseError(error, file, n, "[[check]]: expected a table");
-      CheckSpec s;
-      for (auto&& [key, node] : *t) {
-        std::string k(key.str());
-        if (k == "kind") s.kind = node.value_or(std::string());
-        else if (k == "filter") {
-          s.filter = node.value_or(std::string());
-          if (!knownFilter(s.filter, file, node, error)) return false;
-        } else if (k == "value") s.value = node.value_or(0.0);
-        else if (k == "level") s.level = int(node.value_or(int64_t(0)));
-        else if (k == "eps") s.eps = node.value_or(1e-4);
-        else if (k == "color") {
-          const toml::array* a = node.as_array();
-          if (!a || a->size() < 3) return caseError(error, file, node, "color: expected [r, g, b]");
-          for (int i = 0; i < 3; ++i) s.color[i] = float((*a)[size_t(i)].value_or(0.0));
-        } else return caseError(error, file, node, "unknown check key '" + k + "'");
-      }
-      static const char* kinds[] = {"lod", "miplevel", "miplevel-blend", "color", "reference-bilinear", "reference-nearest"};
-      if (std::find(std::begin(kinds), std::end(kinds), s.kind) == std::end(kinds))
-        return caseError(error, file, n,
-                         "check kind: expected lod, miplevel, miplevel-blend, color, reference-bilinear or reference-nearest");
-      if (s.filter.empty()) return caseError(error, file, n, "check: filter missing");
-      c.checks.push_back(s);
-    }
-  if (const toml::array* twins = root["twin"].as_array())
-    for (auto&& n : *twins) {
-      const toml::table* t = n.as_table();
-      if (!t) return caseError(error, file, n, "[[twin]]: expected a table");
-      TwinSpec s;
-      s.settings = s.againstSettings = c.settings;
-      for (auto&& [key, node] : *t) {
-        std::string k(key.str());
-        if (k == "filter" || k == "against") {
-          std::string name = node.value_or(std::string());
-          if (!knownFilter(name, file, node, error)) return false;
-          (k == "filter" ? s.filter : s.against) = name;
-        } else if (k == "options" || k == "against_options") {
-          if (!node.is_table()) return caseError(error, file, node, k + ": expected a table");
-          if (!parseSettings(k == "options" ? s.settings : s.againstSettings, *node.as_table(), file, error)) return false;
-        } else if (k == "max_abs") s.maxAbs = node.value_or(-1.0);
-        else if (k == "psnr_min") s.psnrMin = node.value_or(-1.0);
-        else if (k == "within") s.within = node.value_or(-1.0);
-        else if (k == "within_fraction") s.withinFraction = node.value_or(-1.0);
-        else if (k == "report") {
-          if (!node.is_boolean()) return caseError(error, file, node, "report: expected true or false");
-          s.report = node.value_or(false);
-        } else return caseError(error, file, node, "unknown twin key '" + k + "'");
-      }
-      if (s.filter.empty() || s.against.empty()) return caseError(error, file, n, "twin: filter and against are required");
-      bool criterion = s.maxAbs >= 0.0 || s.psnrMin >= 0.0 || s.withinFraction >= 0.0;
-      if (!criterion && !s.report)
-        return caseError(error, file, n,
-                         "twin: no criterion (max_abs, psnr_min or within + within_fraction); "
-                         "say report = true for a twin that is only reported");
-      if (criterion && s.report)
-        return caseError(error, file, n, "twin: report = true and a criterion: a reported twin asserts nothing");
-      auto desc = [](const std::string& f, const RenderSettings& r) {
-        const FilterInfo* info = findFilter(f);
-        return f + (info->manual ? (r.derivMode ? "(coarse)" : "(fine)") : "") + (r.emulation & tf::kEmulateLavapipe ? "(emulate-lavapipe)" : "") +
-               ((r.emulation >> tf::kEmulateFractionShift) & 15 ? "(mip-fraction-bits " + std::to_string((r.emulation >> tf::kEmulateFractionShift) & 15) + ")" : "");
-      };
-      s.label = desc(s.filter, s.settings) + " vs " + desc(s.against, s.againstSettings);
-      c.twins.push_back(s);
-    }
-  return true;
-}
+// A pixel centre this close (pixels) to an edge to another mapping or the background may be drawn
+// from either side. Vertices snap to 2^-subPixelPrecisionBits pixel, which moves an edge by up to
+// sqrt(2) times that; the margin takes Vulkan's minimum precision (4 bits) whatever the device
+// reports, 2 x 2^-4: lavapipe reports 8 bits but was measured drawing an edge 0.015 px off the
+// exact one (tunnel at 96x54, a facet clipped at the near plane). Such pixels are still checked,
+// against every side (reference checks), so a wide margin costs little.
+constexpr double kEdgeMargin = 0.125;
 
 std::string readText(const fs::path& path) {
   std::ifstream in(path);
@@ -286,15 +98,27 @@ bool writeHalfExr(const ImageF& image, const std::string& path, std::string& err
 
 struct Runner {
   CaseSpec spec;
+  fs::path outDir;
   Device device;
+  DeviceLimits limits;
+  // The scene being run (one at a time; reset by setUpScene):
+  std::string sceneName;
   Renderer renderer;
+  bool haveRenderer = false;
   Scene scene;
   TextureData texture;         // as the CPU builds it (for the reference checks)
   std::vector<ImageF> uploaded; // the levels as quantized by the upload
   std::vector<PixelGeometry> geometry;
+  ReferenceTexture reference;  // for kind = "reference" and "truth"
+  SceneRays rays;
+  std::vector<PixelFootprint> footprints;
   std::map<std::string, RenderOutput> cache;
   int failures = 0;
   int validationSeen = 0;
+
+  bool setUpScene(const std::string& relative, std::string& error); // loads, builds, renders nothing
+  void tearDownScene();
+  bool measureDevice(); // limits and the sRGB decode, for reference and truth checks
 
   void fail(const char* fmt, const std::string& a, const std::string& b = "") {
     std::printf("FAIL ");
@@ -329,6 +153,8 @@ struct Runner {
   }
 
   void runCheck(const CheckSpec& c) {
+    if (c.kind == "reference") return runReferenceCheck(c);
+    if (c.kind == "truth") return runTruthCheck(c);
     const RenderOutput* out = render(c.filter, spec.settings);
     if (!out) return;
     size_t bad = 0, considered = 0;
@@ -377,6 +203,60 @@ struct Runner {
                   considered, bad, c.eps, worst, worstX, worstY);
     if (bad || considered == 0) fail("check %s: %s", c.filter, msg);
     else std::printf("ok   check %s: %s\n", c.filter.c_str(), msg);
+  }
+
+  // Writes a check's mask image into outDir and prints its path.
+  void writeMask(const ImageF& mask, const std::string& name) {
+    std::string path = (outDir / (name + ".png")).string(), error;
+    if (writeImage(mask, path, error)) std::printf("     wrote %s\n", path.c_str());
+    else std::printf("     cannot write %s: %s\n", path.c_str(), error.c_str());
+  }
+
+  void runReferenceCheck(const CheckSpec& c) {
+    const ReferenceFilter* filter = findReferenceFilter(c.filter);
+    const RenderOutput* out = render(c.filter, spec.settings);
+    if (!filter || !out) return;
+    auto t0 = std::chrono::steady_clock::now();
+    ReferenceCheckResult r = checkAgainstReference(*filter, reference, footprints, spec.settings, limits, *out);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    char msg[600];
+    std::snprintf(msg, sizeof msg,
+                  "%s: %zu pixels (%zu of them near an edge: either side passes; %zu with a quad past the view left "
+                  "out): %zu outside the "
+                  "allowed range (worst by %.3g at %d,%d), %zu with the LOD outside (worst by %.3g); mean range "
+                  "width %.2g, max |GPU - reference at the exact inputs| %.3g; CPU %.0f ms",
+                  sceneName.c_str(), r.considered, r.nearEdge, r.quadOutside, r.failing, r.worstExcess, r.worstX,
+                  r.worstY, r.lodFailing, r.worstLodExcess, r.meanWidth, r.maxNominal, ms);
+    bool ok = r.failing == 0 && r.lodFailing == 0 && r.considered > 0;
+    if (ok) {
+      std::printf("ok   reference %s: %s\n", c.filter.c_str(), msg);
+      return;
+    }
+    fail("reference %s: %s", c.filter, msg);
+    writeMask(r.mask, "reference-" + c.filter + "-" + sceneName);
+  }
+
+  void runTruthCheck(const CheckSpec& c) {
+    const RenderOutput* out = render(c.filter, spec.settings);
+    if (!out) return;
+    auto t0 = std::chrono::steady_clock::now();
+    TruthCheckResult r = checkTruth(c, rays, footprints, reference, limits, spec.settings.spp, out->color);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    char msg[700];
+    std::snprintf(msg, sizeof msg,
+                  "%s: CPU truth %dx%d rays; sampling difference (CPU %dx%d vs truth) max %.4f, rms %.5f; "
+                  "GPU vs truth: max %.4f (bound %.4f: %zu of %zu compared pixels over), rms %.5f (bound %.5f); "
+                  "%zu pixels hold an edge%s; fixed terms %.2g; CPU %.0f ms",
+                  sceneName.c_str(), c.truthSpp, c.truthSpp, spec.settings.spp, spec.settings.spp, r.maxSampling,
+                  r.rmsSampling, r.maxError, r.maxBound, r.failing, r.compared, r.rmsError, r.rmsBound, r.edgePixels,
+                  c.edgesExact ? "" : " (extend-centre allowance, left out of the rms)", r.fixed, ms);
+    writeMask(r.truth, "truth-" + sceneName);
+    if (r.pass) {
+      std::printf("ok   truth %s: %s\n", c.filter.c_str(), msg);
+      return;
+    }
+    fail("truth %s: %s", c.filter, msg);
+    writeMask(r.mask, "truth-" + sceneName + "-failing");
   }
 
   void runTwin(const TwinSpec& t) {
@@ -469,7 +349,92 @@ struct Runner {
   }
 };
 
+// The largest sRGB decode error (linear) a driver may have for these checks: half an 8-bit step,
+// 1/510. Vulkan leaves the decode's precision to the implementation (lavapipe 22.3: 1.2e-3, at
+// codes near 218); the reference and truth checks widen their ranges by the measured error, so a
+// broken decode (or a broken hw-nearest, which measures it) must fail here instead of loosening them.
+constexpr double kSrgbDecodeCap = 1.0 / 510.0;
+
+bool needsFootprints(const CaseSpec& spec) {
+  for (const CheckSpec& c : spec.checks)
+    if (c.kind == "reference" || c.kind == "truth") return true;
+  return false;
+}
+
+// Case-level errors the case file's syntax cannot catch: unknown references, unsupported options.
+bool validateChecks(const CaseSpec& spec, std::string& error) {
+  std::string file = (spec.dir / "case.toml").string();
+  for (const CheckSpec& c : spec.checks) {
+    if (c.kind != "reference" && c.kind != "truth") continue;
+    if (c.kind == "reference" && !findReferenceFilter(c.filter)) {
+      error = file + ":" + std::to_string(c.line) + ": reference: no CPU reference for '" + c.filter +
+              "' (filters with one: " + referenceFilterNames() + ")";
+      return false;
+    }
+    if (spec.settings.emulation != 0 || spec.settings.affineUv || spec.settings.pixelFilter != 0) {
+      error = file + ":" + std::to_string(c.line) + ": " + c.kind +
+              ": the CPU references model the exact filters: no emulate_lavapipe, mip_fraction_bits or affine";
+      return false;
+    }
+  }
+  return true;
+}
+
 } // namespace
+
+bool Runner::setUpScene(const std::string& relative, std::string& error) {
+  fs::path scenePath = fs::path(TEXFILTER_SOURCE_DIR) / relative;
+  scene = Scene{};
+  if (!loadScene(scene, scenePath.string(), error)) return false;
+  sceneName = scenePath.stem().string();
+  spec.settings.affineUv = spec.settings.affineUv || scene.affineUv;
+  texture = TextureData{};
+  if (!buildSceneTexture(texture, scene.texture, error)) return false;
+  uploaded = quantizedLevels(texture);
+  bool needGeometry = false;
+  for (const CheckSpec& c : spec.checks) needGeometry |= c.kind.rfind("reference-", 0) == 0;
+  geometry = needGeometry ? scenePixelGeometry(scene, spec.width, spec.height) : std::vector<PixelGeometry>{};
+  if (needsFootprints(spec)) {
+    reference = referenceTexture(texture);
+    rays = buildSceneRays(scene, spec.width, spec.height);
+    footprints = scenePixelFootprints(rays, kEdgeMargin);
+  }
+  cache.clear();
+  if (!createRenderer(renderer, device, scene, spec.width, spec.height, error)) return false;
+  haveRenderer = true;
+  std::printf("scene %s (%s) at %dx%d\n", sceneName.c_str(), relative.c_str(), spec.width, spec.height);
+  return true;
+}
+
+void Runner::tearDownScene() {
+  if (haveRenderer) destroyRenderer(renderer);
+  haveRenderer = false;
+  cache.clear();
+}
+
+bool Runner::measureDevice() {
+  if (!needsFootprints(spec)) return true;
+  double decode = 0.0;
+  std::string error;
+  if (!measureSrgbDecodeError(device, outDir.string(), decode, error)) {
+    fail("%s: %s", "sRGB decode measurement", error);
+    return false;
+  }
+  if (device.validationMessages > validationSeen) {
+    fail("%s: %s validation message(s)", "sRGB decode measurement", std::to_string(device.validationMessages - validationSeen));
+    validationSeen = device.validationMessages;
+  }
+  limits = deviceLimits(device, decode);
+  std::printf("limits: subPixelPrecisionBits %d, subTexelPrecisionBits %d, mipmapPrecisionBits %d; sRGB decode of "
+              "the 256 codes: max error %.3g (cap %.3g)\n",
+              limits.subPixelBits, limits.subTexelBits, limits.mipmapBits, decode, kSrgbDecodeCap);
+  if (!(decode <= kSrgbDecodeCap)) {
+    fail("%s: the driver's decode is off by %s, more than the cap: reference checks would loosen", "sRGB decode",
+         std::to_string(decode));
+    return false;
+  }
+  return true;
+}
 
 int main(int argc, char** argv) {
   std::string caseDir, outDir;
@@ -490,28 +455,14 @@ int main(int argc, char** argv) {
   }
   Runner r;
   std::string error;
-  if (!loadCase(r.spec, fs::path(caseDir), error)) {
+  if (!loadCase(r.spec, fs::path(caseDir), error) || !validateChecks(r.spec, error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return kExitBadInput;
   }
   if (outDir.empty()) outDir = (fs::temp_directory_path() / "texfilter-render" / r.spec.name).string();
   fs::create_directories(outDir);
+  r.outDir = outDir;
   std::printf("case %s: %s\n", r.spec.name.c_str(), r.spec.description.c_str());
-
-  fs::path scenePath = fs::path(TEXFILTER_SOURCE_DIR) / r.spec.scene;
-  if (!loadScene(r.scene, scenePath.string(), error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return kExitBadInput;
-  }
-  r.spec.settings.affineUv = r.spec.settings.affineUv || r.scene.affineUv;
-  if (!buildSceneTexture(r.texture, r.scene.texture, error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return kExitBadInput;
-  }
-  r.uploaded = quantizedLevels(r.texture);
-  bool needGeometry = false;
-  for (const CheckSpec& c : r.spec.checks) needGeometry |= c.kind.rfind("reference-", 0) == 0;
-  if (needGeometry) r.geometry = scenePixelGeometry(r.scene, r.spec.width, r.spec.height);
 
   DeviceOptions options;
   if (const char* name = std::getenv("TEXFILTER_DEVICE")) options.deviceName = name;
@@ -534,15 +485,20 @@ int main(int argc, char** argv) {
   }
   std::printf("device: %s\n", driver.c_str());
 
-  if (!createRenderer(r.renderer, r.device, r.scene, r.spec.width, r.spec.height, error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    destroyDevice(r.device);
-    return kExitBadInput;
-  }
-  for (const CheckSpec& c : r.spec.checks) r.runCheck(c);
-  for (const TwinSpec& t : r.spec.twins) r.runTwin(t);
-  if (driverMatches || update)
-    for (const std::string& f : r.spec.filters) r.runImage(f, fs::path(outDir), update);
+  if (r.measureDevice())
+    for (const std::string& scenePath : r.spec.scenes) {
+      if (!r.setUpScene(scenePath, error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        r.tearDownScene();
+        destroyDevice(r.device);
+        return kExitBadInput;
+      }
+      for (const CheckSpec& c : r.spec.checks) r.runCheck(c);
+      for (const TwinSpec& t : r.spec.twins) r.runTwin(t);
+      if (driverMatches || update)
+        for (const std::string& f : r.spec.filters) r.runImage(f, fs::path(outDir), update);
+      r.tearDownScene();
+    }
   if (update && imagesHere) {
     fs::create_directories(driverFile.parent_path());
     std::string recorded = fs::exists(driverFile) ? readText(driverFile) : "";
@@ -551,7 +507,6 @@ int main(int argc, char** argv) {
       std::printf("%s %s: %s\n", recorded.empty() ? "NEW       " : "CHANGED   ", driverFile.string().c_str(), driver.c_str());
     }
   }
-  destroyRenderer(r.renderer);
   int messages = r.device.validationMessages;
   destroyDevice(r.device);
   if (messages > r.validationSeen) {
