@@ -11,13 +11,13 @@
 #define TF_ENABLE_QUAD_DERIVS
 #include "texfilter/lod.glsl"
 
-layout(constant_id = 0) const int kFilterId = 0;
-layout(constant_id = 1) const int kEmulation = 0; // kEmulate* bits of shared.h
-layout(constant_id = 2) const int kWrapMode = 0;  // kWrap* (= TF_WRAP_*) of the scene texture
-layout(constant_id = 3) const int kDerivMode = 0; // kDerivs* (--derivs)
+layout(constant_id = kSpecFilterId) const int kFilterId = 0;
+layout(constant_id = kSpecEmulation) const int kEmulation = 0; // kEmulate* bits of shared.h
+layout(constant_id = kSpecWrapMode) const int kWrapMode = 0;  // kWrap* (= TF_WRAP_*) of the scene texture
+layout(constant_id = kSpecDerivMode) const int kDerivMode = 0; // kDerivs* (--derivs)
 // 1: ripmapAtlas holds sRGB-encoded bytes in a UNORM format (the scene texture is sRGB); the ripmap
 // decodes them (TF_RIPMAP_SRGB_BYTES).
-layout(constant_id = 4) const int kRipmapSrgbBytes = 0;
+layout(constant_id = kSpecRipmapSrgbBytes) const int kRipmapSrgbBytes = 0;
 
 layout(set = 0, binding = kBindingTexture) uniform sampler2D sceneTexture;
 layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;
@@ -27,9 +27,7 @@ layout(location = 1) noperspective in vec2 vUvAffine;
 layout(location = 2) flat in uint vTriangle;
 
 layout(location = 0) out vec4 outColor;
-layout(location = 1) out vec2 outStats; // x: texels read, y: LOD D (kNoLod where none)
-
-const float kNoLod = -1000.0;
+layout(location = 1) out vec2 outStats; // x: texels read, y: LOD D (kNoLod of shared.h where none)
 
 // The uv this pixel uses: perspective-correct, or affine when the scene asks for the classic error.
 vec2 harnessUv() {

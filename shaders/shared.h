@@ -11,8 +11,10 @@ using vec4 = glm::vec4;
 using vec2 = glm::vec2;
 using ivec2 = glm::ivec2;
 #define TF_CONST static constexpr int
+#define TF_CONST_FLOAT static constexpr float
 #else
 #define TF_CONST const int
+#define TF_CONST_FLOAT const float
 #endif
 
 // Descriptor set 0.
@@ -22,7 +24,9 @@ TF_CONST kBindingVertices = 2; // storage buffer: the flattened triangle list (v
 
 // Colour attachments.
 TF_CONST kAttachmentColor = 0; // RGBA32F linear colour
-TF_CONST kAttachmentStats = 1; // RG32F: x = texels read by the filter, y = LOD D (or -1000 where none)
+TF_CONST kAttachmentStats = 1; // RG32F: x = texels read by the filter (-1: no geometry), y = LOD D
+TF_CONST_FLOAT kNoLod = -1000.0; // stats y where the filter has no LOD (or no geometry is drawn):
+                                 // far below any D (the LOD floor is -32, --lod-bias at most 16)
 
 // Wrap modes (scene [texture].wrap), as the snippets' TF_WRAP_* values.
 TF_CONST kWrapRepeat = 0;
@@ -34,8 +38,13 @@ TF_CONST kDerivsFine = 0;   // dFdxFine/dFdyFine: per row/column
 TF_CONST kDerivsCoarse = 1; // the 2x2 quad's top-left derivatives, as lavapipe's sampler computes them
 
 // Specialization constants of every harness fragment shader (folded at pipeline creation, so
-// the options cost nothing per pixel): constant_id 0 = filter id, 1 = emulation bits, 2 = wrap mode,
-// 3 = derivative mode, 4 = the ripmap atlas holds sRGB bytes in a UNORM format (shader decodes).
+// the options cost nothing per pixel), by constant_id; each is an int.
+TF_CONST kSpecFilterId = 0;        // kFilter*
+TF_CONST kSpecEmulation = 1;       // kEmulate* bits
+TF_CONST kSpecWrapMode = 2;        // kWrap* of the scene texture
+TF_CONST kSpecDerivMode = 3;       // kDerivs*
+TF_CONST kSpecRipmapSrgbBytes = 4; // 1: the ripmap atlas holds sRGB bytes in a UNORM format (shader decodes)
+TF_CONST kSpecCount = 5;
 TF_CONST kEmulateLavapipe = 1;          // bit 0: lavapipe's piecewise-linear log2 for D (classic)
                                         //        and lavapipe's own EWA for ewa (aniso)
 TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction truncated to N bits
@@ -44,7 +53,7 @@ TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction 
 TF_CONST kPixelFilterBox = 0;      // the pixel's square, uniform weights (default)
 TF_CONST kPixelFilterGaussian = 1; // radius 1.5 px, sigma 0.5 px, minus its value at the radius
 
-// Filter ids (constant_id = 0).
+// Filter ids (constant_id kSpecFilterId).
 TF_CONST kFilterHardware = 0;   // hw-*: texture() through the sampler the host configured
 TF_CONST kFilterNearest = 1;
 TF_CONST kFilterBilinear = 2;

@@ -10,6 +10,7 @@ add_library(texfilter_core STATIC
   reference_ewa.cpp
   metrics.cpp
   sheet.cpp
+  errors.cpp
 )
 # Includes name their layer: #include "core/scene.h", "gpu/render.h"; shared.h is shaders/'s.
 target_include_directories(texfilter_core PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/shaders)

@@ -5,6 +5,9 @@ add_library(texfilter_gpu STATIC
   resources.cpp
   filters.cpp
   render.cpp
+  pipelines.cpp
+  descriptors.cpp
+  timestamps.cpp
 )
 target_link_libraries(texfilter_gpu PUBLIC texfilter_core Vulkan::Vulkan)
 target_compile_definitions(texfilter_gpu PUBLIC TEXFILTER_SPIRV_DIR="${TEXFILTER_SPIRV_DIR}")

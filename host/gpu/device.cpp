@@ -1,12 +1,14 @@
 // device.cpp — instance, physical device selection, logical device, validation messenger.
 #include "gpu/device.h"
 
+#include "core/errors.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 void vkFatal(const char* call, VkResult result, const char* file, int line) {
-  std::fprintf(stderr, "texfilter: Vulkan error %d in %s (%s:%d)\n", int(result), call, file, line);
+  printError("Vulkan error " + std::to_string(int(result)) + " in " + call + " (" + file + ":" + std::to_string(line) + ")");
   std::exit(kExitFailure);
 }
 
@@ -18,7 +20,7 @@ static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityF
   Device* device = static_cast<Device*>(user);
   device->validationMessages++;
   const char* kind = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
-  std::fprintf(stderr, "texfilter: validation %s: %s\n", kind, data->pMessage);
+  printError(std::string("validation ") + kind + ": " + data->pMessage);
   return VK_FALSE;
 }
 

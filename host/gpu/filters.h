@@ -4,6 +4,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <compare>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct SamplerConfig {
   VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
   bool levelZeroOnly = false;                                  // maxLod = 0: level 0 only
   float anisotropy = 0.0f;                                     // 0: anisotropy off
+  auto operator<=>(const SamplerConfig&) const = default;
 };
 
 struct FilterInfo {

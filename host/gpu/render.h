@@ -2,10 +2,14 @@
 // readback of linear float pixels.
 #pragma once
 
+#include "core/scene.h"
 #include "gpu/filters.h"
 #include "gpu/resources.h"
-#include "core/scene.h"
+#include "gpu/timestamps.h"
+#include "shared.h"
 
+#include <array>
+#include <compare>
 #include <map>
 #include <string>
 
@@ -24,8 +28,33 @@ struct RenderSettings {
 
 struct RenderOutput {
   ImageF color;             // linear RGBA read back from the RGBA32F target
-  ImageF stats;             // x: texels read per pixel (-1: no geometry), y: LOD D (kNoLod where none)
+  ImageF stats;             // x: texels read per pixel (-1: no geometry), y: LOD D (tf::kNoLod where none)
   double gpuMs = -1.0;      // median draw time, -1 when not measured
+};
+
+/// What a pipeline is made of: the family's fragment shader and the specialization constants
+/// (shared.h kSpec*, indexed by constant_id). Filters that differ only in their sampler (the
+/// eight hw-*) share one pipeline.
+struct PipelineKey {
+  FilterFamily family;
+  std::array<int, tf::kSpecCount> constants;
+  auto operator<=>(const PipelineKey&) const = default;
+};
+
+/// A sampler's state: the filter's config and the mipLodBias it was created with.
+struct SamplerKey {
+  SamplerConfig config;
+  float lodBias;
+  auto operator<=>(const SamplerKey&) const = default;
+};
+
+/// Where the readback buffer holds what, in bytes: the colour target's RGBA32F pixels from 0, then
+/// the stats target's RG32F pixels. The viewer reads its display image (RGBA32F, the colour's
+/// size) back where the colour goes and the stats texel under the cursor where the stats start.
+struct ReadbackLayout {
+  VkDeviceSize colorOffset = 0;
+  VkDeviceSize statsOffset = 0;
+  VkDeviceSize size = 0;
 };
 
 struct Renderer {
@@ -43,15 +72,16 @@ struct Renderer {
   // Targets and readback.
   Image color, stats, depth;
   Buffer readback;
+  ReadbackLayout readbackLayout;
+  TimestampQueries timestamps;  // two per frame (start, end); no pool without device timestamps
   // Pipeline state.
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
   VkDescriptorPool descriptorPool = VK_NULL_HANDLE; // one set per filter (see filterSets)
-  VkQueryPool queryPool = VK_NULL_HANDLE;
   VkSampler ripmapSampler = VK_NULL_HANDLE;
-  std::map<std::string, VkShaderModule> shaders;
-  std::map<std::string, VkPipeline> pipelines; // "<family shader>#<specialization constants>"
-  std::map<std::string, VkSampler> samplers;   // by sampler state
+  std::map<std::string, VkShaderModule> shaders; // by file name: "classic.frag", "scene.vert"
+  std::map<PipelineKey, VkPipeline> pipelines;
+  std::map<SamplerKey, VkSampler> samplers;
   // One descriptor set per filter, so one command buffer can draw several (the viewer's split);
   // rewritten only when the filter's sampler changes (a new --lod-bias).
   struct FilterSet {

@@ -116,6 +116,19 @@ void transitionImage(VkCommandBuffer commands, VkImage image, VkImageLayout from
                        0, nullptr, 1, &barrier);
 }
 
+void memoryBarrier(VkCommandBuffer commands, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
+                   VkPipelineStageFlags dstStage, VkAccessFlags dstAccess) {
+  VkMemoryBarrier barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstAccessMask = dstAccess;
+  vkCmdPipelineBarrier(commands, srcStage, dstStage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+void hostReadBarrier(VkCommandBuffer commands) {
+  memoryBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                VK_ACCESS_HOST_READ_BIT);
+}
+
 VkFormat vulkanFormat(TexelFormat format) {
   switch (format) {
   case TexelFormat::Srgb8: return VK_FORMAT_R8G8B8A8_SRGB;

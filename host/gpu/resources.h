@@ -1,4 +1,4 @@
-// resources.h — buffers, images and one-shot command submission over plain structs.
+// resources.h — buffers, images, barriers and one-shot command submission over plain structs.
 #pragma once
 
 #include "gpu/device.h"
@@ -33,6 +33,14 @@ void endOneTimeCommands(const Device& device, VkCommandBuffer commands);
 /// Whole-image layout transition (all levels) with a full barrier: simple and enough here. The
 /// depth aspect is used when either layout is DEPTH_ATTACHMENT_OPTIMAL.
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to, uint32_t levels = 1);
+
+/// A global memory barrier: `srcAccess` of the commands before it at `srcStage` made available and
+/// visible to `dstAccess` of the commands after it at `dstStage`.
+void memoryBarrier(VkCommandBuffer commands, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
+                   VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
+
+/// Makes copies into host-visible buffers readable by the host once the submit has finished.
+void hostReadBarrier(VkCommandBuffer commands);
 
 VkFormat vulkanFormat(TexelFormat format);
 

@@ -1,0 +1,113 @@
+// descriptors.cpp — the descriptor set layout (shared.h bindings), one descriptor set per filter,
+// and the samplers they bind, cached by their state.
+#include "gpu/descriptors.h"
+
+#include <algorithm>
+
+static VkSampler createSampler(const Device& device, const SamplerConfig& config, int wrapMode, float lodBias, bool nearestOnly) {
+  VkSamplerCreateInfo info = {VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = nearestOnly ? VK_FILTER_NEAREST : config.filter;
+  info.minFilter = info.magFilter;
+  info.mipmapMode = config.mipmapMode;
+  info.addressModeU = info.addressModeV = info.addressModeW = addressMode(wrapMode);
+  info.mipLodBias = lodBias;
+  info.anisotropyEnable = config.anisotropy > 0.0f ? VK_TRUE : VK_FALSE;
+  info.maxAnisotropy = std::min(config.anisotropy > 0.0f ? config.anisotropy : 1.0f, device.properties.limits.maxSamplerAnisotropy);
+  info.minLod = 0.0f;
+  info.maxLod = config.levelZeroOnly ? 0.0f : VK_LOD_CLAMP_NONE;
+  info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+  VkSampler sampler;
+  VK_CHECK(vkCreateSampler(device.device, &info, nullptr, &sampler));
+  return sampler;
+}
+
+void createDescriptors(Renderer& r) {
+  VkDevice device = r.device->device;
+  VkDescriptorSetLayoutBinding bindings[3] = {};
+  bindings[0] = {uint32_t(tf::kBindingTexture), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[1] = {uint32_t(tf::kBindingRipmap), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[2] = {uint32_t(tf::kBindingVertices), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo setInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  setInfo.bindingCount = 3;
+  setInfo.pBindings = bindings;
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &r.setLayout));
+
+  // One set per filter: 2 combined image samplers and 1 storage buffer each.
+  uint32_t sets = uint32_t(allFilters().size());
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * sets},
+                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets}};
+  VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolInfo.maxSets = sets;
+  poolInfo.poolSizeCount = 2;
+  poolInfo.pPoolSizes = sizes;
+  VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &r.descriptorPool));
+
+  r.ripmapSampler = createSampler(*r.device, SamplerConfig{}, r.wrapMode, 0.0f, true);
+}
+
+static VkDescriptorSet allocateDescriptorSet(const Renderer& r) {
+  VkDescriptorSetAllocateInfo alloc = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = r.descriptorPool;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &r.setLayout;
+  VkDescriptorSet set;
+  VK_CHECK(vkAllocateDescriptorSets(r.device->device, &alloc, &set));
+  return set;
+}
+
+static VkSampler filterSampler(Renderer& r, const FilterInfo& filter, float lodBias) {
+  // Only hw-* filters take the bias through the sampler; manual filters add it to their own D.
+  SamplerKey key = {filter.sampler, filter.family == FilterFamily::Hardware ? lodBias : 0.0f};
+  auto found = r.samplers.find(key);
+  if (found != r.samplers.end()) return found->second;
+  VkSampler sampler = createSampler(*r.device, key.config, r.wrapMode, key.lodBias, false);
+  r.samplers[key] = sampler;
+  return sampler;
+}
+
+static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler sampler) {
+  VkDescriptorImageInfo textureInfo = {sampler, r.texture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo ripmapInfo = {r.ripmapSampler, r.ripmap.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorBufferInfo bufferInfo = {r.vertices.buffer, 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet writes[3] = {};
+  for (VkWriteDescriptorSet& write : writes) {
+    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    write.dstSet = set;
+    write.descriptorCount = 1;
+  }
+  writes[0].dstBinding = tf::kBindingTexture;
+  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[0].pImageInfo = &textureInfo;
+  writes[1].dstBinding = tf::kBindingRipmap;
+  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[1].pImageInfo = &ripmapInfo;
+  writes[2].dstBinding = tf::kBindingVertices;
+  writes[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  writes[2].pBufferInfo = &bufferInfo;
+  vkUpdateDescriptorSets(r.device->device, 3, writes, 0, nullptr);
+}
+
+VkDescriptorSet filterDescriptorSet(Renderer& r, const FilterInfo& filter, float lodBias) {
+  Renderer::FilterSet& entry = r.filterSets[filter.name];
+  if (!entry.set) entry.set = allocateDescriptorSet(r);
+  VkSampler sampler = filterSampler(r, filter, lodBias);
+  if (entry.sampler != sampler) {
+    writeDescriptors(r, entry.set, sampler);
+    entry.sampler = sampler;
+  }
+  return entry.set;
+}
+
+void destroyDescriptors(Renderer& r) {
+  VkDevice device = r.device->device;
+  for (auto& [key, sampler] : r.samplers) vkDestroySampler(device, sampler, nullptr);
+  vkDestroySampler(device, r.ripmapSampler, nullptr);
+  vkDestroyDescriptorPool(device, r.descriptorPool, nullptr);
+  vkDestroyDescriptorSetLayout(device, r.setLayout, nullptr);
+  r.samplers.clear();
+  r.filterSets.clear();
+  r.ripmapSampler = VK_NULL_HANDLE;
+  r.descriptorPool = VK_NULL_HANDLE;
+  r.setLayout = VK_NULL_HANDLE;
+}
