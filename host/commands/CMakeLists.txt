@@ -1,5 +1,5 @@
-# Commands layer: the subcommands (render in main.cpp, compare, bench, view) and what they share
-# (cli.cpp), and the texfilter executable. Depends on gpu and core.
+# Commands layer: the subcommands (render in main.cpp, compare, bench, view: viewer*.cpp) and what
+# they share (cli.cpp: openRenderer), and the texfilter executable. Depends on gpu and core.
 add_library(texfilter_commands STATIC
   cli.cpp
   compare.cpp
@@ -11,7 +11,7 @@ add_executable(texfilter main.cpp)
 set_target_properties(texfilter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(texfilter PRIVATE texfilter_commands)
 if(TEXFILTER_BUILD_VIEWER)
-  target_sources(texfilter PRIVATE viewer.cpp)
+  target_sources(texfilter PRIVATE viewer.cpp viewer_draw.cpp viewer_input.cpp viewer_swapchain.cpp viewer_hot_reload.cpp)
   target_link_libraries(texfilter PRIVATE glfw)
   target_compile_definitions(texfilter PRIVATE TEXFILTER_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
   if(TEXFILTER_HOT_RELOAD)

@@ -78,33 +78,24 @@ int runBench(BenchCommand& c, const std::string& deviceName) {
   std::vector<const FilterInfo*> filters;
   std::string error;
   if (!parseFilterList(filters, c.filters, error)) {
-    std::fprintf(stderr, "texfilter: --filters: %s\n", error.c_str());
+    printError("--filters: " + error);
     return kExitBadInput;
   }
-  Scene scene;
-  if (!loadSceneForCommand(scene, c.common)) return kExitBadInput;
-  Device device;
-  if (!openDevice(device, deviceName)) return kExitNoDevice;
-  if (!device.timestamps) {
-    std::fprintf(stderr, "texfilter: bench needs timestamp queries, which this device lacks\n");
-    return closeDevice(device, kExitFailure);
-  }
-  Renderer renderer;
-  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return closeDevice(device, kExitBadInput);
-  }
-  Timer timer{&renderer, c.common.settings, {}};
+  RenderSession session;
+  RendererRequest request;
+  request.timestampsNeededBy = "bench";
+  int code = openRenderer(session, c.common, deviceName, request);
+  if (code != kExitOk) return code;
+  const Scene& scene = session.scene;
+  Timer timer{&session.renderer, c.common.settings, {}};
   timer.settings.time = true;
   timer.settings.frames = c.frames;
   std::printf("bench: %s %dx%d on %s, derivs %s, median of %d frames, median of %d interleaved rounds\n\n",
-              scene.name.c_str(), scene.width, scene.height, deviceDescription(device).c_str(), c.common.derivs.c_str(),
-              c.frames, c.rounds);
-  int code = kExitOk;
+              scene.name.c_str(), scene.width, scene.height, deviceDescription(session.device).c_str(),
+              c.common.derivs.c_str(), c.frames, c.rounds);
   if (!benchPairs(timer, filters, c.rounds, error) || (c.anisoSweep && !benchAnisoSweep(timer, c.rounds, error))) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    printError(error);
     code = kExitBadInput;
   }
-  destroyRenderer(renderer);
-  return closeDevice(device, code);
+  return closeRenderer(session, code);
 }

@@ -3,8 +3,6 @@
 
 #include "shared.h"
 
-#include <cstdio>
-
 bool parseDerivMode(int& mode, const std::string& text, std::string& error) {
   if (text == "fine") { mode = tf::kDerivsFine; return true; }
   if (text == "coarse") { mode = tf::kDerivsCoarse; return true; }
@@ -23,7 +21,7 @@ bool hasImageExtension(const std::string& path) {
 bool loadSceneForCommand(Scene& scene, CommonOptions& options) {
   std::string error;
   if (!loadScene(scene, options.scenePath, error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
+    printError(error);
     return false;
   }
   if (options.width > 0) scene.width = options.width;
@@ -34,21 +32,16 @@ bool loadSceneForCommand(Scene& scene, CommonOptions& options) {
   options.settings.emulation = (options.emulateLavapipe ? tf::kEmulateLavapipe : 0) |
                                (options.mipFractionBits << tf::kEmulateFractionShift);
   if (!parseDerivMode(options.settings.derivMode, options.derivs, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    printError(error);
     return false;
   }
   return true;
 }
 
-bool openDevice(Device& device, const std::string& deviceName, bool swapchain,
-                const std::vector<const char*>& instanceExtensions) {
-  DeviceOptions options;
-  options.deviceName = deviceName;
-  options.swapchain = swapchain;
-  options.instanceExtensions = instanceExtensions;
+bool openDevice(Device& device, const DeviceOptions& options) {
   std::string error;
   if (!createDevice(device, options, error)) {
-    std::fprintf(stderr, "texfilter: no usable Vulkan device: %s\n", error.c_str());
+    printError("no usable Vulkan device: " + error);
     destroyDevice(device);
     return false;
   }
@@ -59,8 +52,34 @@ int closeDevice(Device& device, int exitCode) {
   int messages = device.validationMessages;
   destroyDevice(device);
   if (messages > 0) {
-    std::fprintf(stderr, "texfilter: %d validation message(s): failing\n", messages);
+    printError(std::to_string(messages) + " validation message(s): failing");
     return exitCode == kExitOk ? kExitFailure : exitCode;
   }
   return exitCode;
+}
+
+int openRenderer(RenderSession& s, CommonOptions& options, const std::string& deviceName, const RendererRequest& request) {
+  if (!loadSceneForCommand(s.scene, options)) return kExitBadInput;
+  DeviceOptions deviceOptions;
+  deviceOptions.deviceName = deviceName;
+  if (request.beforeDevice) {
+    int code = request.beforeDevice(deviceOptions);
+    if (code != kExitOk) return code;
+  }
+  if (!openDevice(s.device, deviceOptions)) return kExitNoDevice;
+  if (request.timestampsNeededBy && !s.device.timestamps) {
+    printError(std::string(request.timestampsNeededBy) + " needs timestamp queries, which this device lacks");
+    return closeDevice(s.device, kExitFailure);
+  }
+  std::string error;
+  if (!createRenderer(s.renderer, s.device, s.scene, s.scene.width, s.scene.height, error, request.withRipmap)) {
+    printError(error);
+    return closeDevice(s.device, kExitBadInput);
+  }
+  return kExitOk;
+}
+
+int closeRenderer(RenderSession& s, int exitCode) {
+  destroyRenderer(s.renderer);
+  return closeDevice(s.device, exitCode);
 }

@@ -1,11 +1,15 @@
 // cli.h — what the subcommands share: the options common to render / compare / bench / view and
-// the steps every command takes (load the scene, open the device, check validation at the end).
+// the steps every command takes (openRenderer: load the scene, open the device, create the
+// renderer; closeRenderer: tear down, validation messages fail the command). Errors are printed
+// with printError (core/errors.h): "texfilter: <message>".
 #pragma once
 
+#include "core/errors.h"
+#include "core/scene.h"
 #include "gpu/device.h"
 #include "gpu/render.h"
-#include "core/scene.h"
 
+#include <functional>
 #include <string>
 
 /// Options shared by the commands that render.
@@ -21,12 +25,40 @@ struct CommonOptions {
   std::string pixelFilter = "box"; // --pixel-filter box|gaussian
 };
 
+/// What a rendering command works with; openRenderer fills it. Renderer points at device: keep
+/// the session where it was opened.
+struct RenderSession {
+  Scene scene;
+  Device device;
+  Renderer renderer;
+};
+
+/// What a command asks of openRenderer beyond the common options.
+struct RendererRequest {
+  bool withRipmap = true;      // false: no ripmap atlas (the aniso family's filters then refuse)
+  const char* timestampsNeededBy = nullptr; // e.g. "bench": no timestamp queries fails it (exit 1)
+  // Runs after the scene is loaded and before the device opens, for what must come in between:
+  // compare creates its output folder, view starts GLFW and adds its instance extensions. Returns
+  // an exit code; anything but kExitOk ends openRenderer with it (the hook printed why).
+  std::function<int(DeviceOptions& device)> beforeDevice;
+};
+
+/// The steps every rendering command takes, in this order: load the scene and apply the options
+/// (bad scene or option: kExitBadInput), request.beforeDevice, open the device (none usable:
+/// kExitNoDevice), create the renderer at the scene's size (bad texture: kExitBadInput). Prints
+/// each error; on failure closes what it opened and returns the exit code, else kExitOk.
+int openRenderer(RenderSession& session, CommonOptions& options, const std::string& deviceName,
+                 const RendererRequest& request = {});
+
+/// Destroys the renderer and the device; returns exitCode, or kExitFailure for a command that
+/// succeeded but raised validation messages.
+int closeRenderer(RenderSession& session, int exitCode);
+
 /// Loads the scene and applies size / affine overrides. Prints "file:line: message" on error.
 bool loadSceneForCommand(Scene& scene, CommonOptions& options);
 
 /// Opens the device or prints why not (the caller exits with kExitNoDevice).
-bool openDevice(Device& device, const std::string& deviceName, bool swapchain = false,
-                const std::vector<const char*>& instanceExtensions = {});
+bool openDevice(Device& device, const DeviceOptions& options);
 
 /// Destroys the device and turns validation messages into a failure: returns the exit code.
 int closeDevice(Device& device, int exitCode);

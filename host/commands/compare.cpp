@@ -225,38 +225,36 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   std::vector<const FilterInfo*> filters;
   std::string error;
   if (!parseFilterList(filters, c.filters, error)) {
-    std::fprintf(stderr, "texfilter: --filters: %s\n", error.c_str());
+    printError("--filters: " + error);
     return kExitBadInput;
   }
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
-  Scene scene;
-  if (!loadSceneForCommand(scene, c.common)) return kExitBadInput;
   std::string staging;
-  if (!prepareOutDir(c.outDir, staging, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
-    return kExitBadInput;
-  }
   auto discardStaging = [&] {
     std::error_code ec;
-    fs::remove_all(staging, ec);
+    if (!staging.empty()) fs::remove_all(staging, ec);
   };
-  auto fail = [&](int code) {
+  RendererRequest request;
+  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
+    if (prepareOutDir(c.outDir, staging, error)) return int(kExitOk);
+    printError(error);
+    return int(kExitBadInput);
+  };
+  RenderSession session;
+  int code = openRenderer(session, c.common, deviceName, request);
+  if (code != kExitOk) {
     discardStaging();
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     return code;
-  };
-
-  Device device;
-  if (!openDevice(device, deviceName)) { // openDevice has said why
-    discardStaging();
-    return kExitNoDevice;
   }
-  Renderer renderer;
-  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error)) return closeDevice(device, fail(kExitBadInput));
+  auto fail = [&](int failure) {
+    discardStaging();
+    printError(error);
+    return failure;
+  };
+  Renderer& renderer = session.renderer;
 
   RenderOutput reference;
   std::vector<FilterResult> results;
-  int code = kExitOk;
   if (!renderOne(renderer, *findFilter("supersample"), c.common.settings, 1, reference, error)) {
     code = fail(kExitBadInput);
   } else {
@@ -266,7 +264,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   }
   if (code == kExitOk) {
     double wall = secondsSince(start);
-    json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
+    json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
     if (!writeOutputs(staging, reference, results, error) || !writeReport(staging + "/report.json", report, error) ||
         !publish(staging, c.outDir, error))
       code = fail(kExitFailure);
@@ -275,6 +273,5 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
                    c.outDir.c_str(), results.size(), wall,
                    secondsSince(start));
   }
-  destroyRenderer(renderer);
-  return closeDevice(device, code);
+  return closeRenderer(session, code);
 }

@@ -1,5 +1,5 @@
-// main.cpp — the command line (DESIGN.md "The command line"): filters, info, render, compare,
-// bench, view. Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
+// main.cpp — the command line (docs/cli.md): filters, info, render, compare, bench, view.
+// Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
 #include "commands/bench.h"
 #include "commands/cli.h"
 #include "commands/compare.h"
@@ -40,7 +40,9 @@ static int runFilters() {
 
 static int runInfo(const std::string& deviceName) {
   Device device;
-  if (!openDevice(device, deviceName)) return kExitNoDevice;
+  DeviceOptions options;
+  options.deviceName = deviceName;
+  if (!openDevice(device, options)) return kExitNoDevice;
   printDeviceInfo(device);
   return closeDevice(device, kExitOk);
 }
@@ -52,49 +54,49 @@ struct RenderCommand {
   std::string costOf;
 };
 
-static int runRender(RenderCommand& cmd, const std::string& deviceName) {
+/// The options of render that need no scene: the filter, the output name, --cost-of.
+static bool checkRenderOptions(RenderCommand& cmd, const FilterInfo*& filter) {
   std::string error;
-  const FilterInfo* filter = findFilter(cmd.filter, error);
+  filter = findFilter(cmd.filter, error);
   if (!filter) {
-    std::fprintf(stderr, "texfilter: --filter: %s\n", error.c_str());
-    return kExitBadInput;
+    printError("--filter: " + error);
+    return false;
   }
   if (!hasImageExtension(cmd.out)) {
-    std::fprintf(stderr, "texfilter: --out %s: the name must end in .png (sRGB 8-bit) or .exr (linear half)\n", cmd.out.c_str());
-    return kExitBadInput;
+    printError("--out " + cmd.out + ": the name must end in .png (sRGB 8-bit) or .exr (linear half)");
+    return false;
   }
   if (!cmd.costOf.empty()) {
     const FilterInfo* of = findFilter(cmd.costOf);
     if (!of || !(of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso) || of->debug) {
-      std::fprintf(stderr, "texfilter: --cost-of %s: expected trilinear, ripmap, ewa or ewa-approx\n", cmd.costOf.c_str());
-      return kExitBadInput;
+      printError("--cost-of " + cmd.costOf + ": expected trilinear, ripmap, ewa or ewa-approx");
+      return false;
     }
     cmd.common.settings.costOf = of->shaderId;
   }
-  Scene scene;
-  if (!loadSceneForCommand(scene, cmd.common)) return kExitBadInput;
+  return true;
+}
 
-  Device device;
-  if (!openDevice(device, deviceName)) return kExitNoDevice;
-  Renderer renderer;
-  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error, filter->family == FilterFamily::Aniso)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return closeDevice(device, kExitBadInput);
-  }
+static int runRender(RenderCommand& cmd, const std::string& deviceName) {
+  const FilterInfo* filter = nullptr;
+  if (!checkRenderOptions(cmd, filter)) return kExitBadInput;
+  RenderSession session;
+  RendererRequest request;
+  request.withRipmap = filter->family == FilterFamily::Aniso; // the atlas is 4x the texture: only when used
+  int code = openRenderer(session, cmd.common, deviceName, request);
+  if (code != kExitOk) return code;
   RenderOutput output;
-  int code = kExitOk;
-  if (!renderFilter(renderer, *filter, cmd.common.settings, output, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
-    code = kExitBadInput;
-  } else if (!writeImage(output.color, cmd.out, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+  std::string error;
+  const Scene& scene = session.scene;
+  if (!renderFilter(session.renderer, *filter, cmd.common.settings, output, error) ||
+      !writeImage(output.color, cmd.out, error)) {
+    printError(error);
     code = kExitBadInput;
   } else if (cmd.common.settings.time) {
     std::printf("%s %s %dx%d: %.3f ms (median of %d frames)\n", scene.name.c_str(), filter->name, scene.width,
                 scene.height, output.gpuMs, cmd.common.settings.frames);
   }
-  destroyRenderer(renderer);
-  return closeDevice(device, code);
+  return closeRenderer(session, code);
 }
 
 int main(int argc, char** argv) {
@@ -148,7 +150,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    printError(std::string(e.what()) + " (run with --help for more information)");
     return kExitBadInput;
   }
 

@@ -2,9 +2,7 @@
 // libglfw3-dev): the command exists, and says how to get it.
 #include "commands/viewer.h"
 
-#include <cstdio>
-
 int runView(ViewCommand&, const std::string&) {
-  std::fprintf(stderr, "texfilter: view: this build has no viewer (configure with -DTEXFILTER_VIEWER=ON and libglfw3-dev)\n");
+  printError("this build has no viewer (configure with -DTEXFILTER_VIEWER=ON and libglfw3-dev)");
   return kExitBadInput;
 }

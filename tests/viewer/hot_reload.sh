@@ -44,7 +44,7 @@ xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" bash -c '
   printf "// probe.glsl: the hot-reload test s include\nvec4 probeColor() { return vec4(1.0, 0.0, 0.0, 1.0) }\n" \
     > "$work/shaders/probe.glsl"
   { printf "#version 460\n#extension GL_GOOGLE_include_directive : require\n#include \"harness.glsl\"\n";
-    printf "#include \"probe.glsl\"\nvoid main() { outColor = probeColor(); outStats = vec2(0.0, -1000.0); }\n"; } \
+    printf "#include \"probe.glsl\"\nvoid main() { outColor = probeColor(); outStats = vec2(0.0, kNoLod); }\n"; } \
     > "$work/shaders/hardware.frag.new"
   mv "$work/shaders/hardware.frag.new" "$work/shaders/hardware.frag"
   wait_for "probe.glsl:2: error" "$work/err.log"
