@@ -93,7 +93,7 @@ bool polygonOverlapsBox(const std::vector<glm::dvec2>& poly, double x0, double y
 }
 
 void addCandidates(SceneRays& r, int index) {
-  std::vector<glm::dvec2> poly = screenPolygon(r, r.triangles[size_t(index)]);
+  const std::vector<glm::dvec2>& poly = r.screen[size_t(index)];
   if (poly.size() < 3) return;
   glm::dvec2 lo(1e300), hi(-1e300);
   for (const glm::dvec2& p : poly) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
@@ -160,6 +160,7 @@ SceneRays buildSceneRays(const Scene& scene, int width, int height) {
   r.viewProj = glm::dmat4(cameraViewProj(scene.camera, float(width) / float(height)));
   r.invViewProj = glm::inverse(r.viewProj);
   r.candidates.assign(size_t(width) * height, {});
+  for (size_t i = 0; i < r.triangles.size(); ++i) r.screen.push_back(screenPolygon(r, r.triangles[i]));
   for (size_t i = 0; i < r.triangles.size(); ++i) addCandidates(r, int(i));
   return r;
 }
@@ -191,6 +192,56 @@ bool triangleUv(const SceneRays& r, int triangle, double x, double y, glm::dvec2
 
 namespace {
 
+// Screen-space barycentrics of p in the 2D triangle (a, b, c), unbounded; false when degenerate.
+bool screenBarycentrics(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 p, glm::dvec3& l) {
+  double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+  if (!(std::abs(det) > 1e-300)) return false;
+  double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
+  double l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
+  l = glm::dvec3(1.0 - l1 - l2, l1, l2);
+  return true;
+}
+
+// Vertex snapping (each rasterized vertex moved by delta_i, |delta_i| <= 2^-subPixelPrecisionBits
+// per axis) changes what an invocation at a fixed screen point p interpolates, to first order, by
+// -sum_i lambda_i(p) grad(uv)(p) . delta_i (the screen barycentrics lambda shift as if p had moved
+// by -lambda_i delta_i), so |d uv| <= snap (|duv/dx| + |duv/dy|) sum_i |lambda_i(p)|: 1 inside the
+// triangle, more for a helper invocation outside a thin one. The difference of two points (a
+// derivative) moves by at most snap |grad uv| sum_i |lambda_i(p1) - lambda_i(p0)| plus the change
+// of the gradient between them. A triangle clipped at the near plane is rasterized as the fan of
+// its clipped polygon (new vertices, snapped too); the pixel and its helpers belong to the fan
+// triangle that covers the pixel centre: the one with the least sum |lambda| there (1 inside).
+struct SnapTriangle {
+  glm::dvec2 v[3];
+  bool valid = false;
+};
+
+SnapTriangle snapTriangle(const SceneRays& r, int triangle, glm::dvec2 centre) {
+  const std::vector<glm::dvec2>& poly = r.screen[size_t(triangle)];
+  SnapTriangle best;
+  double least = 1e300;
+  for (size_t k = 1; k + 1 < poly.size(); ++k) {
+    glm::dvec3 l;
+    if (!screenBarycentrics(poly[0], poly[k], poly[k + 1], centre, l)) continue;
+    double sum = std::abs(l.x) + std::abs(l.y) + std::abs(l.z);
+    if (sum < least) {
+      least = sum;
+      best = {{poly[0], poly[k], poly[k + 1]}, true};
+    }
+  }
+  return best;
+}
+
+// sum_i |lambda_i(p0)| (step = false) or sum_i |lambda_i(p1) - lambda_i(p0)| (step = true).
+double snapGain(const SnapTriangle& t, glm::dvec2 p0, glm::dvec2 p1, bool step) {
+  glm::dvec3 l0, l1;
+  if (!t.valid || !screenBarycentrics(t.v[0], t.v[1], t.v[2], p0, l0) ||
+      !screenBarycentrics(t.v[0], t.v[1], t.v[2], p1, l1))
+    return 1e30; // degenerate: no bound (the pixel fails rather than pass unchecked)
+  glm::dvec3 v = step ? glm::abs(l1 - l0) : glm::abs(l0);
+  return v.x + v.y + v.z;
+}
+
 TriangleFootprint triangleFootprint(const SceneRays& r, int triangle, int x, int y) {
   TriangleFootprint f;
   f.triangle = triangle;
@@ -207,6 +258,15 @@ TriangleFootprint triangleFootprint(const SceneRays& r, int triangle, int x, int
     for (int i = -1; i <= 1; ++i)
       if (!triangleUv(r, triangle, cx + i * h, cy + j * h, s[j + 1][i + 1])) f.quadOutside = true;
   f.uv = s[1][1];
+  auto centre = [&](int row, int col) { return glm::dvec2(qx + col + 0.5, qy + row + 0.5); };
+  const SnapTriangle snapped = snapTriangle(r, triangle, glm::dvec2(cx, cy));
+  f.gainCentre = snapGain(snapped, glm::dvec2(cx, cy), glm::dvec2(cx, cy), false);
+  f.gainQuad = f.gainCentre;
+  for (int k = 0; k < 2; ++k) {
+    for (int m = 0; m < 2; ++m) f.gainQuad = std::max(f.gainQuad, snapGain(snapped, centre(k, m), centre(k, m), false));
+    f.gainStepX[k] = snapGain(snapped, centre(k, 0), centre(k, 1), true);
+    f.gainStepY[k] = snapGain(snapped, centre(0, k), centre(1, k), true);
+  }
   f.uvxx = (s[1][2] - 2.0 * s[1][1] + s[1][0]) / (h * h);
   f.uvyy = (s[2][1] - 2.0 * s[1][1] + s[0][1]) / (h * h);
   f.uvxy = (s[2][2] - s[0][2] - s[2][0] + s[0][0]) / (4.0 * h * h);

@@ -26,6 +26,7 @@ struct SceneRays {
   glm::dmat4 viewProj{1.0}, invViewProj{1.0};
   int width = 0, height = 0;
   std::vector<std::vector<int>> candidates; // per pixel, row-major
+  std::vector<std::vector<glm::dvec2>> screen; // per triangle: clipped at the near plane, in pixels
 };
 
 SceneRays buildSceneRays(const Scene& scene, int width, int height);
@@ -53,6 +54,10 @@ struct TriangleFootprint {
   glm::dvec2 uv{0.0};       // the triangle's plane's uv at the pixel centre
   glm::dvec2 quad[2][2];    // ... at the quad's pixel centres, [row][column]
   glm::dvec2 uvxx{0.0}, uvxy{0.0}, uvyy{0.0}; // second derivatives of uv (per pixel^2) at the centre
+  // How vertex snapping moves the interpolated uv (see snapGain): at the centre, the largest over
+  // the quad's pixels, and along the quad's rows ([row]) and columns ([column]) for the derivatives.
+  double gainCentre = 1.0, gainQuad = 1.0;
+  double gainStepX[2] = {2.0, 2.0}, gainStepY[2] = {2.0, 2.0};
   double uvMagnitude = 0.0; // of the triangle (SceneTriangle::uvMagnitude)
 };
 

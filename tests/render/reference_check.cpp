@@ -6,9 +6,11 @@
 // quad, coarse ones the top-left pixel's). The CPU computes those exactly (scenePixelFootprints:
 // ray casting in double precision, the pixel's own triangle's plane at the quad's pixel centres,
 // as its helper invocations interpolate it). The GPU's inputs differ from them by
-//   - vertex snapping: positions snap to 2^-subPixelPrecisionBits pixel, which moves what a pixel
-//     centre sees by up to that much along x and y: |d uv| <= 2^-bits (|duv/dx| + |duv/dy|), and
-//     the derivatives by 2^-bits times the second derivatives;
+//   - vertex snapping: positions snap to 2^-subPixelPrecisionBits pixel, which moves what a point
+//     interpolates by |d uv| <= 2^-bits (|duv/dx| + |duv/dy|) sum_i |lambda_i| (its screen
+//     barycentrics: 1 inside the triangle, more for a helper invocation outside a thin one), and a
+//     derivative by 2^-bits times the gradient times sum_i |d lambda_i| along the quad's row or
+//     column, plus the second derivatives' part (scene_rays.cpp snapGain);
 //   - float rounding of the interpolation: kUvUlps units in the last place of the triangle's
 //     largest |uv| on uv, twice that on each derivative (a difference of two interpolated uv);
 // so the reference is evaluated at every corner of the derivatives' box (4 components: 16
@@ -55,11 +57,13 @@ InputBox inputBox(const TriangleFootprint& f, int x, int y, bool coarse, const D
   InputBox b;
   b.uv = f.uv;
   quadDerivatives(f, x, y, coarse, b.dx, b.dy);
+  int row = coarse ? 0 : (y & 1), col = coarse ? 0 : (x & 1);
   double ulp = kUvUlps * std::ldexp(std::max(f.uvMagnitude, 1e-30), -23);
   double snap = std::ldexp(1.0, -limits.subPixelBits);
-  b.duv = snap * (glm::abs(b.dx) + glm::abs(b.dy)) + ulp;
-  b.ddx = 2.0 * ulp + snap * (glm::abs(f.uvxx) + glm::abs(f.uvxy));
-  b.ddy = 2.0 * ulp + snap * (glm::abs(f.uvxy) + glm::abs(f.uvyy));
+  glm::dvec2 gradient = glm::abs(b.dx) + glm::abs(b.dy); // per uv component: |d/dx| + |d/dy|
+  b.duv = snap * gradient * f.gainCentre + ulp;
+  b.ddx = 2.0 * ulp + snap * (gradient * f.gainStepX[row] + (glm::abs(f.uvxx) + glm::abs(f.uvxy)) * f.gainQuad);
+  b.ddy = 2.0 * ulp + snap * (gradient * f.gainStepY[col] + (glm::abs(f.uvxy) + glm::abs(f.uvyy)) * f.gainQuad);
   return b;
 }
 
@@ -114,14 +118,6 @@ Excess candidateExcess(const ReferenceFilter& filter, const ReferenceTexture& te
   e.nominal = std::abs(c.r - 0.5f * (nominal.lo.r + nominal.hi.r));
   for (int k = 1; k < 3; ++k) e.nominal = std::max(e.nominal, double(std::abs(c[k] - 0.5f * (nominal.lo[k] + nominal.hi[k]))));
   e.width = std::max({range.hi.r - range.lo.r, range.hi.g - range.lo.g, range.hi.b - range.lo.b});
-  if (const char* dbg = getenv("DBG_PIXEL")) {
-    int px, py;
-    if (sscanf(dbg, "%d,%d", &px, &py) == 2 && px == x && py == y) {
-      std::printf("DBG %s %d,%d tri %d uv %.9f %.9f dx %.6g %.6g dy %.6g %.6g duv %.3g %.3g | gpu %.6f lod %.6f | range %.6f..%.6f lod %.6f..%.6f nominal %.6f lod %.6f\n",
-                  filter.filter, x, y, f.triangle, f.uv.x, f.uv.y, box.dx.x, box.dx.y, box.dy.x, box.dy.y, box.duv.x, box.duv.y, c.r, lod,
-                  range.lo.r, range.hi.r, range.lodLo, range.lodHi, nominal.lo.r, nominal.lodLo);
-    }
-  }
   return e;
 }
 

@@ -13,8 +13,9 @@
 // centre sees (the pixel's other samples on that triangle's plane) is not exact where a pixel
 // holds an edge to another mapping or the background. There the allowance is what that model
 // differs from the exact truth (both on the CPU, with the same rays); such pixels are left out of
-// the RMS and from the sampling measurement; a pixel whose centre lies within the rasterization margin of such an edge (it may be
-// drawn from either side, or not at all) is not compared. edges = "exact" compares every pixel
+// the RMS, and their sampling difference (for the per-pixel bound) is that model's at the GPU's
+// spp against the model at truthSpp; a pixel whose centre lies within the rasterization margin
+// of such an edge (it may be drawn from either side, or not at all) is not compared. edges = "exact" compares every pixel
 // with no allowance.
 #include "truth_check.h"
 
@@ -49,8 +50,11 @@ TruthCheckResult checkTruth(const CheckSpec& spec, const SceneRays& rays, const 
   const ImageF& level0 = texture.levels[0];
   r.truth = cpuTruth(rays, level0, texture.wrap, spec.truthSpp, kTruthSeed);
   ImageF sampling = cpuTruth(rays, level0, texture.wrap, gpuSpp, kSamplingSeed);
-  ImageF extended;
-  if (!spec.edgesExact) extended = cpuTruth(rays, level0, texture.wrap, spec.truthSpp, kTruthSeed, true);
+  ImageF extended, samplingExtended;
+  if (!spec.edgesExact) {
+    extended = cpuTruth(rays, level0, texture.wrap, spec.truthSpp, kTruthSeed, true);
+    samplingExtended = cpuTruth(rays, level0, texture.wrap, gpuSpp, kSamplingSeed, true);
+  }
   double decode = texture.format == TexelFormat::Srgb8 ? limits.srgbDecodeError : 0.0;
   r.fixed = decode + std::ldexp(largestStep(level0, texture.wrap), -limits.subTexelBits) + kArithmetic;
 
@@ -70,7 +74,10 @@ TruthCheckResult checkTruth(const CheckSpec& spec, const SceneRays& rays, const 
     r.edgePixels += !clean[i];
     if (!compared[i]) continue;
     ++r.compared;
-    if (!clean[i]) continue;
+    if (!clean[i]) { // the GPU's model there: its sampling error is against the extended truth
+      r.maxSampling = std::max(r.maxSampling, maxChannel(samplingExtended.pixels[i] - extended.pixels[i]));
+      continue;
+    }
     double d = maxChannel(sampling.pixels[i] - r.truth.pixels[i]);
     r.maxSampling = std::max(r.maxSampling, d);
     double e = maxChannel(gpu.pixels[i] - r.truth.pixels[i]);
