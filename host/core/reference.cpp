@@ -226,25 +226,31 @@ glm::vec4 referenceRipmapBilinear(const Ripmap& ripmap, int i, int j, glm::vec2 
                     [&](int x, int y) { return ripmap.atlas.at(ox + x, oy + y); });
 }
 
+RipmapBlend referenceRipmapBlend(glm::vec2 level, glm::ivec2 last) {
+  glm::ivec2 i0 = glm::ivec2(glm::floor(level));
+  glm::vec2 f = level - glm::vec2(i0);
+  glm::ivec2 i1 = glm::min(i0 + 1, last);
+  return {{{i0.x, i0.y}, {i1.x, i0.y}, {i0.x, i1.y}, {i1.x, i1.y}},
+          {(1.0f - f.x) * (1.0f - f.y), f.x * (1.0f - f.y), (1.0f - f.x) * f.y, f.x * f.y}};
+}
+
 glm::vec4 referenceRipmap(const Ripmap& ripmap, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, WrapMode wrap,
                           glm::vec2* levelOut, int* texelsOut) {
   assert(ripmap.levelsX > 0 && ripmap.levelsY > 0);
   glm::ivec2 base(ripmap.sizeX[0], ripmap.sizeY[0]);
-  glm::ivec2 last(ripmap.levelsX - 1, ripmap.levelsY - 1);
   uv = referenceReduceUv(uv, wrap);
-  // The x level from the extent along u, the y level from the extent along v.
+  // The x level from the extent along u, the y level from the extent along v
   glm::vec2 level = referenceRipmapLevel(duvDx, duvDy, base);
-  glm::ivec2 i0 = glm::ivec2(glm::floor(level));
-  glm::vec2 f = level - glm::vec2(i0);
-  glm::ivec2 i1 = glm::min(i0 + 1, last);
-  // Quadrilinear: the four neighbouring levels, in the shader's order of summation.
-  glm::vec4 w((1.0f - f.x) * (1.0f - f.y), f.x * (1.0f - f.y), (1.0f - f.x) * f.y, f.x * f.y);
-  glm::vec4 sum = w.x * referenceRipmapBilinear(ripmap, i0.x, i0.y, uv, wrap) +
-                  w.y * referenceRipmapBilinear(ripmap, i1.x, i0.y, uv, wrap) +
-                  w.z * referenceRipmapBilinear(ripmap, i0.x, i1.y, uv, wrap) +
-                  w.w * referenceRipmapBilinear(ripmap, i1.x, i1.y, uv, wrap);
+  // Quadrilinear: the four neighbouring levels
+  RipmapBlend blend = referenceRipmapBlend(level, glm::ivec2(ripmap.levelsX - 1, ripmap.levelsY - 1));
+  glm::vec4 sum(0.0f);
+  int texels = 0;
+  for (int k = 0; k < 4; ++k) {
+    sum += blend.weight[k] * referenceRipmapBilinear(ripmap, blend.level[k].x, blend.level[k].y, uv, wrap);
+    texels += blend.weight[k] > 0.0f ? 4 : 0;
+  }
   if (levelOut) *levelOut = level;
-  if (texelsOut) *texelsOut = 4 * ((w.x > 0.0f) + (w.y > 0.0f) + (w.z > 0.0f) + (w.w > 0.0f));
+  if (texelsOut) *texelsOut = texels;
   return sum;
 }
 

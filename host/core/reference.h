@@ -83,6 +83,15 @@ glm::vec4 referenceTrilinear(const std::vector<ImageF>& levels, glm::vec2 uv, gl
 /// axis, floor(log2 size). (tf_ripmap_level)
 glm::vec2 referenceRipmapLevel(glm::vec2 duvDx, glm::vec2 duvDy, glm::ivec2 baseSize);
 
+/// The four levels tf_ripmap blends at (x, y) level `level` and their weights: (i0, j0), (i1, j0),
+/// (i0, j1), (i1, j1) with i0 = floor(level.x), i1 = min(i0 + 1, last.x) (likewise j), weighed
+/// (1 - fx)(1 - fy), fx (1 - fy), (1 - fx) fy, fx fy in that order (the shader's order of summation).
+struct RipmapBlend {
+  glm::ivec2 level[4];
+  float weight[4];
+};
+RipmapBlend referenceRipmapBlend(glm::vec2 level, glm::ivec2 last);
+
 /// Bilinear on ripmap level (i, j) of the atlas, wrapped in the level's own size. uv as given
 /// (reduced by the caller). (tf_ripmap_axis + tf_ripmap_fetch)
 glm::vec4 referenceRipmapBilinear(const Ripmap& ripmap, int i, int j, glm::vec2 uv, WrapMode wrap);

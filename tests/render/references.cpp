@@ -95,21 +95,16 @@ ReferenceResult ripmapRef(const ReferenceTexture& t, const RenderSettings& s, co
   const Ripmap& rip = t.ripmap;
   float scale = std::exp2(s.lodBias);
   glm::vec2 level = referenceRipmapLevel(in.duvDx * scale, in.duvDy * scale, glm::ivec2(rip.sizeX[0], rip.sizeY[0]));
-  glm::ivec2 i0 = glm::ivec2(glm::floor(level));
-  glm::vec2 f = level - glm::vec2(i0);
-  glm::ivec2 i1 = glm::min(i0 + 1, glm::ivec2(rip.levelsX - 1, rip.levelsY - 1));
+  RipmapBlend blend = referenceRipmapBlend(level, glm::ivec2(rip.levelsX - 1, rip.levelsY - 1));
   glm::dvec2 uv = glm::dvec2(referenceReduceUv(in.uv, t.wrap)); // exact: an integer (or 2) less
-  // referenceRipmap's quadrilinear weights; each level's bilinear over the uv box (the sum of the
-  // ranges contains the range of the sum).
-  const glm::ivec2 ij[4] = {{i0.x, i0.y}, {i1.x, i0.y}, {i0.x, i1.y}, {i1.x, i1.y}};
-  const float w[4] = {(1.0f - f.x) * (1.0f - f.y), f.x * (1.0f - f.y), (1.0f - f.x) * f.y, f.x * f.y};
+  // Each level's bilinear over the uv box (the sum of the ranges contains the range of the sum).
   ReferenceResult r;
   for (int k = 0; k < 4; ++k) {
-    const ImageF& image = t.ripmapLevels[size_t(ij[k].y * rip.levelsX + ij[k].x)];
+    const ImageF& image = t.ripmapLevels[size_t(blend.level[k].y * rip.levelsX + blend.level[k].x)];
     glm::vec4 lo, hi;
     bilinearRange(image, uv, in.uvError * glm::dvec2(image.width, image.height), t.wrap, lo, hi);
-    r.lo += w[k] * lo;
-    r.hi += w[k] * hi;
+    r.lo += blend.weight[k] * lo;
+    r.hi += blend.weight[k] * hi;
   }
   return withLod(r, std::max(level.x, level.y));
 }

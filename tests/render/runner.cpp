@@ -98,6 +98,7 @@ bool writeHalfExr(const ImageF& image, const std::string& path, std::string& err
 
 struct Runner {
   CaseSpec spec;
+  bool caseAffineUv = false; // the case's own `affine` option (spec.settings holds the scene's too)
   fs::path outDir;
   Device device;
   DeviceLimits limits;
@@ -387,7 +388,11 @@ bool Runner::setUpScene(const std::string& relative, std::string& error) {
   scene = Scene{};
   if (!loadScene(scene, scenePath.string(), error)) return false;
   sceneName = scenePath.stem().string();
-  spec.settings.affineUv = spec.settings.affineUv || scene.affineUv;
+  spec.settings.affineUv = caseAffineUv || scene.affineUv; // per scene: a scene may ask for it
+  if (scene.affineUv && needsFootprints(spec)) {
+    error = relative + ": [render] affine_uv = true, but the reference and truth checks model perspective-correct uv";
+    return false;
+  }
   texture = TextureData{};
   if (!buildSceneTexture(texture, scene.texture, error)) return false;
   uploaded = quantizedLevels(texture);
@@ -462,6 +467,7 @@ int main(int argc, char** argv) {
   if (outDir.empty()) outDir = (fs::temp_directory_path() / "texfilter-render" / r.spec.name).string();
   fs::create_directories(outDir);
   r.outDir = outDir;
+  r.caseAffineUv = r.spec.settings.affineUv;
   std::printf("case %s: %s\n", r.spec.name.c_str(), r.spec.description.c_str());
 
   DeviceOptions options;

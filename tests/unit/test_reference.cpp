@@ -1,5 +1,6 @@
 // test_reference.cpp — the CPU reference of the classic filters against values computed by hand.
 #include "core/reference.h"
+#include "core/textures.h"
 
 #include <gtest/gtest.h>
 
@@ -259,4 +260,49 @@ TEST(ReferenceBarycentric, PerspectiveWeights) {
   EXPECT_NEAR(p.x + p.y + p.z, 1.0f, 1e-6f);
   glm::vec3 z = referencePerspectiveWeights(s, glm::vec3(0.0f));
   EXPECT_EQ(z, s);
+}
+
+// A w x h image whose texel (x, y) holds (x^2, y, 0, 1): not linear along x, so ripmap levels differ.
+ImageF makeSquares(int w, int h) {
+  ImageF image = makeImage(w, h, glm::vec4(0.0f));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) image.at(x, y) = glm::vec4(float(x * x), float(y), 0.0f, 1.0f);
+  return image;
+}
+
+TEST(ReferenceRipmap, LevelFromTheExtentAlongEachAxis) {
+  // 16 x 8 texels: 2 texels along u (x level 1), 1 along v (y level 0); 8 along v: y level 3
+  EXPECT_EQ(referenceRipmapLevel({2.0f / 16.0f, 0.0f}, {0.0f, 1.0f / 8.0f}, {16, 8}), glm::vec2(1.0f, 0.0f));
+  EXPECT_EQ(referenceRipmapLevel({0.0f, -8.0f / 8.0f}, {0.5f / 16.0f, 0.0f}, {16, 8}), glm::vec2(0.0f, 3.0f));
+  // beyond the last level of each axis: clamped to floor(log2 size)
+  EXPECT_EQ(referenceRipmapLevel({100.0f, 0.0f}, {0.0f, 100.0f}, {16, 8}), glm::vec2(4.0f, 3.0f));
+  // NaN: level 0
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(referenceRipmapLevel({nan, nan}, {nan, nan}, {16, 8}), glm::vec2(0.0f, 0.0f));
+}
+
+TEST(ReferenceRipmap, ExactLevelIsBilinearOnThatLevel) {
+  const Ripmap rip = buildRipmap(makeSquares(16, 8));
+  // x level 1: texel 3 of the 8-wide level holds the mean of x = 6 and 7: (36 + 49) / 2
+  glm::vec2 level;
+  int texels = 0;
+  const glm::vec4 c = referenceRipmap(rip, {3.5f / 8.0f, 2.5f / 8.0f}, {2.0f / 16.0f, 0.0f}, {0.0f, 1.0f / 8.0f},
+                                      WrapMode::Clamp, &level, &texels);
+  EXPECT_EQ(level, glm::vec2(1.0f, 0.0f));
+  EXPECT_EQ(texels, 4);
+  expectVecNear(c, glm::vec4(42.5f, 2.0f, 0.0f, 1.0f), 1e-5f);
+}
+
+TEST(ReferenceRipmap, HalfLevelBlendsTheTwoLevels) {
+  const Ripmap rip = buildRipmap(makeSquares(16, 8));
+  // sqrt(2) texels along u: x level 0.5. At level-0 texel 6's centre: level 0 gives 36; level 1
+  // (texels 2 and 3 hold 20.5 and 42.5) is read at s = 2.75: 20.5 + 0.75 x 22 = 37. Mean 36.5.
+  glm::vec2 level;
+  int texels = 0;
+  const glm::vec4 c = referenceRipmap(rip, {6.5f / 16.0f, 2.5f / 8.0f}, {std::sqrt(2.0f) / 16.0f, 0.0f},
+                                      {0.0f, 1.0f / 8.0f}, WrapMode::Clamp, &level, &texels);
+  EXPECT_NEAR(level.x, 0.5f, 1e-6f);
+  EXPECT_EQ(level.y, 0.0f);
+  EXPECT_EQ(texels, 8);
+  expectVecNear(c, glm::vec4(36.5f, 2.0f, 0.0f, 1.0f), 1e-4f);
 }

@@ -1,5 +1,6 @@
 // test_reference_ewa.cpp — the CPU reference of the EWA ellipse and weights (host/reference_ewa.h),
 // which mirrors shaders/include/texfilter/ewa.glsl step by step.
+#include "core/reference.h"
 #include "core/reference_ewa.h"
 
 #include <gtest/gtest.h>
@@ -209,4 +210,44 @@ TEST(ReferenceEwaSampler, AveragesAStripePattern) {
   const glm::vec4 c = ewaSample(levels, {0.5f, 0.5f}, {8.0f / 64.0f, 0.0f}, {0.0f, 0.5f / 64.0f}, 16.0f,
                                 WrapMode::Repeat);
   EXPECT_NEAR(c.x, 0.5f, 0.05f);
+}
+
+TEST(ReferenceEwaApprox, IsotropicFootprintIsOneTrilinearProbe) {
+  // 4 texels per pixel: the footprint circle of radius kEwaRadius is 2.8 texels, one probe there
+  std::vector<ImageF> levels;
+  for (int size = 64; size >= 1; size /= 2) {
+    ImageF level = makeImage(size, size, glm::vec4(0.0f));
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) level.at(x, y) = glm::vec4(float((x + y) % 2), float(size), 0.0f, 1.0f);
+    levels.push_back(level);
+  }
+  const glm::vec2 uv(0.31f, 0.62f), dx(4.0f / 64.0f, 0.0f), dy(0.0f, 4.0f / 64.0f);
+  const EwaApproxPlan plan = ewaApproxPlan({64.0f, 64.0f}, uv, dx, dy, 16.0f);
+  ASSERT_EQ(plan.probes.size(), 1u);
+  EXPECT_EQ(plan.probes[0].uv, uv);
+  EXPECT_NEAR(plan.lod, std::log2(4.0f * kEwaRadius), 1e-5f);
+  EXPECT_EQ(plan.texels, 8);
+  EwaStats stats;
+  const glm::vec4 c = ewaApproxSample(levels, uv, dx, dy, 16.0f, WrapMode::Repeat, &stats);
+  const glm::vec4 want = referenceTrilinear(levels, uv, plan.lod, WrapMode::Repeat);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(c[k], want[k], 1e-5f);
+  EXPECT_EQ(stats.texels, 8);
+}
+
+TEST(ReferenceEwaApprox, FourToOneFootprintHasFourGaussianProbesOnTheMajorAxis) {
+  const glm::vec2 uv(0.5f, 0.5f), dx(16.0f / 64.0f, 0.0f), dy(0.0f, 4.0f / 64.0f);
+  const EwaApproxPlan plan = ewaApproxPlan({64.0f, 64.0f}, uv, dx, dy, 16.0f);
+  ASSERT_EQ(plan.probes.size(), 4u);
+  EXPECT_NEAR(plan.lod, std::log2(4.0f * kEwaRadius), 1e-5f); // major / 4 = minor = 2.8 texels
+  const float semi = 16.0f * kEwaRadius / 64.0f;              // major semi-axis in uv
+  const float s[4] = {-0.75f, -0.25f, 0.25f, 0.75f};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(std::abs(plan.probes[size_t(k)].uv.x - uv.x), std::abs(s[k]) * semi, 1e-6f);
+    EXPECT_NEAR(plan.probes[size_t(k)].uv.y, uv.y, 1e-6f);
+    EXPECT_NEAR(plan.probes[size_t(k)].weight, std::exp(-kEwaApproxAlpha * s[k] * s[k]), 1e-6f);
+  }
+  const std::vector<ImageF> levels = constantChain(64, glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
+  const glm::vec4 c = ewaApproxSample(levels, uv, dx, dy, 16.0f, WrapMode::Clamp);
+  EXPECT_NEAR(c.x, 0.25f, 1e-6f);
+  EXPECT_NEAR(c.z, 0.75f, 1e-6f);
 }
