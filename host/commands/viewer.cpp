@@ -144,11 +144,7 @@ static void createFrameResources(Viewer& v) {
   VkFenceCreateInfo fenceInfo = {VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
   VK_CHECK(vkCreateFence(device.device, &fenceInfo, nullptr, &v.fence));
-  VkCommandBufferAllocateInfo allocInfo = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  allocInfo.commandPool = device.commandPool;
-  allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  allocInfo.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device.device, &allocInfo, &v.cmd));
+  v.cmd = allocateCommandBuffer(device);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -7,39 +7,60 @@
 
 using namespace tf;
 
-static constexpr SamplerConfig kNearestLevel0 = {VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST, true, 0.0f};
-static constexpr SamplerConfig kBilinearLevel0 = {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, true, 0.0f};
-static constexpr SamplerConfig kMipNearest = {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, false, 0.0f};
-static constexpr SamplerConfig kTrilinear = {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR, false, 0.0f};
+// Samplers other than the default (SamplerConfig{}: trilinear, every level, no anisotropy).
+static constexpr SamplerConfig kNearestLevel0 = {.filter = VK_FILTER_NEAREST, .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                                 .levelZeroOnly = true};
+static constexpr SamplerConfig kBilinearLevel0 = {.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST, .levelZeroOnly = true};
+static constexpr SamplerConfig kMipNearest = {.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST};
+static constexpr SamplerConfig aniso(float ratio) { return {.anisotropy = ratio}; }
 
-static constexpr SamplerConfig aniso(float ratio) {
-  return {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR, false, ratio};
-}
-
+// The table: what each filter is. Fields not named keep FilterInfo's defaults (no twin, default
+// sampler, not manual, not debug, costOf -1).
 static const std::vector<FilterInfo> kFilters = {
-    // name, description, family, shader id, twin, sampler, manual, debug, costOf
-    {"hw-nearest", "hardware sampler, nearest texel of level 0", FilterFamily::Hardware, kFilterHardware, "", kNearestLevel0, false, false, -1},
-    {"hw-bilinear", "hardware sampler, bilinear on level 0", FilterFamily::Hardware, kFilterHardware, "", kBilinearLevel0, false, false, -1},
-    {"hw-mip-nearest", "hardware sampler, bilinear in the nearest mip level (mipmapMode NEAREST)", FilterFamily::Hardware, kFilterHardware, "", kMipNearest, false, false, -1},
-    {"hw-trilinear", "hardware sampler, trilinear (mipmapMode LINEAR)", FilterFamily::Hardware, kFilterHardware, "", kTrilinear, false, false, -1},
-    {"hw-aniso2", "hardware trilinear with maxAnisotropy 2", FilterFamily::Hardware, kFilterHardware, "", aniso(2), false, false, -1},
-    {"hw-aniso4", "hardware trilinear with maxAnisotropy 4", FilterFamily::Hardware, kFilterHardware, "", aniso(4), false, false, -1},
-    {"hw-aniso8", "hardware trilinear with maxAnisotropy 8", FilterFamily::Hardware, kFilterHardware, "", aniso(8), false, false, -1},
-    {"hw-aniso16", "hardware trilinear with maxAnisotropy 16", FilterFamily::Hardware, kFilterHardware, "", aniso(16), false, false, -1},
-    {"hw-trilinear-lod", "hw-trilinear with its own LOD passed back through textureLod: what an explicit, per-pixel LOD costs on this device", FilterFamily::Hardware, kFilterHardwareLod, "hw-trilinear", kTrilinear, false, false, -1},
-    {"nearest", "manual nearest texel of level 0 (texelFetch)", FilterFamily::Classic, kFilterNearest, "hw-nearest", kTrilinear, true, false, -1},
-    {"bilinear", "manual bilinear on level 0 (4 texelFetch, lerp twice in x, once in y)", FilterFamily::Classic, kFilterBilinear, "hw-bilinear", kTrilinear, true, false, -1},
-    {"mip-nearest", "manual LOD D = log2 L, bilinear in the nearest level (texelFetch)", FilterFamily::Classic, kFilterMipNearest, "hw-mip-nearest", kTrilinear, true, false, -1},
-    {"trilinear", "manual LOD D = log2 L, bilinear on floor(D) and floor(D)+1 blended (texelFetch)", FilterFamily::Classic, kFilterTrilinear, "hw-trilinear", kTrilinear, true, false, -1},
-    {"trilinear-lod", "manual LOD, hardware filtering through textureLod (the fast path)", FilterFamily::Classic, kFilterTrilinearLod, "hw-trilinear", kTrilinear, true, false, -1},
-    {"trilinear-grad", "manual LOD, hardware filtering through textureGrad of an isotropic 2^D footprint", FilterFamily::Classic, kFilterTrilinearGrad, "hw-trilinear", kTrilinear, true, false, -1},
-    {"ripmap", "manual ripmap: separate x/y levels, quadrilinear, axis-aligned anisotropy", FilterFamily::Aniso, kFilterRipmap, "hw-trilinear", kTrilinear, true, false, -1},
-    {"ewa", "manual EWA (Heckbert 1989): Gaussian weights, eccentricity clamp, two-level blend", FilterFamily::Aniso, kFilterEwa, "hw-aniso16", kTrilinear, true, false, -1},
-    {"ewa-approx", "a few trilinear probes along the ellipse's major axis (Feline-style)", FilterFamily::Aniso, kFilterEwaApprox, "hw-aniso16", kTrilinear, true, false, -1},
-    {"supersample", "ground truth: N x N stratified bilinear samples of level 0 per pixel", FilterFamily::Supersample, kFilterSupersample, "", kBilinearLevel0, false, false, -1},
-    {"debug-lod", "heat map of the LOD D = log2 L", FilterFamily::Classic, kFilterDebugLod, "", kTrilinear, true, true, -1},
-    {"debug-aniso", "heat map of the anisotropy ratio rho_max / rho_min", FilterFamily::Classic, kFilterDebugAniso, "", kTrilinear, true, true, -1},
-    {"debug-cost", "heat map of texels read per pixel (of the filter --cost-of names, default ewa)", FilterFamily::Aniso, kFilterDebugCost, "", kTrilinear, true, true, kFilterEwa},
+    {.name = "hw-nearest", .description = "hardware sampler, nearest texel of level 0",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = kNearestLevel0},
+    {.name = "hw-bilinear", .description = "hardware sampler, bilinear on level 0",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = kBilinearLevel0},
+    {.name = "hw-mip-nearest", .description = "hardware sampler, bilinear in the nearest mip level (mipmapMode NEAREST)",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = kMipNearest},
+    {.name = "hw-trilinear", .description = "hardware sampler, trilinear (mipmapMode LINEAR)",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware},
+    {.name = "hw-aniso2", .description = "hardware trilinear with maxAnisotropy 2",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = aniso(2)},
+    {.name = "hw-aniso4", .description = "hardware trilinear with maxAnisotropy 4",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = aniso(4)},
+    {.name = "hw-aniso8", .description = "hardware trilinear with maxAnisotropy 8",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = aniso(8)},
+    {.name = "hw-aniso16", .description = "hardware trilinear with maxAnisotropy 16",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = aniso(16)},
+    {.name = "hw-trilinear-lod", .description = "hw-trilinear with its own LOD passed back through textureLod: what an explicit, per-pixel LOD costs on this device",
+     .family = FilterFamily::Hardware, .shaderId = kFilterHardwareLod, .twin = "hw-trilinear"},
+    {.name = "nearest", .description = "manual nearest texel of level 0 (texelFetch)",
+     .family = FilterFamily::Classic, .shaderId = kFilterNearest, .twin = "hw-nearest", .manual = true},
+    {.name = "bilinear", .description = "manual bilinear on level 0 (4 texelFetch, lerp twice in x, once in y)",
+     .family = FilterFamily::Classic, .shaderId = kFilterBilinear, .twin = "hw-bilinear", .manual = true},
+    {.name = "mip-nearest", .description = "manual LOD D = log2 L, bilinear in the nearest level (texelFetch)",
+     .family = FilterFamily::Classic, .shaderId = kFilterMipNearest, .twin = "hw-mip-nearest", .manual = true},
+    {.name = "trilinear", .description = "manual LOD D = log2 L, bilinear on floor(D) and floor(D)+1 blended (texelFetch)",
+     .family = FilterFamily::Classic, .shaderId = kFilterTrilinear, .twin = "hw-trilinear", .manual = true},
+    {.name = "trilinear-lod", .description = "manual LOD, hardware filtering through textureLod (the fast path)",
+     .family = FilterFamily::Classic, .shaderId = kFilterTrilinearLod, .twin = "hw-trilinear", .manual = true},
+    {.name = "trilinear-grad", .description = "manual LOD, hardware filtering through textureGrad of an isotropic 2^D footprint",
+     .family = FilterFamily::Classic, .shaderId = kFilterTrilinearGrad, .twin = "hw-trilinear", .manual = true},
+    {.name = "ripmap", .description = "manual ripmap: separate x/y levels, quadrilinear, axis-aligned anisotropy",
+     .family = FilterFamily::Aniso, .shaderId = kFilterRipmap, .twin = "hw-trilinear", .manual = true},
+    {.name = "ewa", .description = "manual EWA (Heckbert 1989): Gaussian weights, eccentricity clamp, two-level blend",
+     .family = FilterFamily::Aniso, .shaderId = kFilterEwa, .twin = "hw-aniso16", .manual = true},
+    {.name = "ewa-approx", .description = "a few trilinear probes along the ellipse's major axis (Feline-style)",
+     .family = FilterFamily::Aniso, .shaderId = kFilterEwaApprox, .twin = "hw-aniso16", .manual = true},
+    {.name = "supersample", .description = "ground truth: N x N stratified bilinear samples of level 0 per pixel",
+     .family = FilterFamily::Supersample, .shaderId = kFilterSupersample, .sampler = kBilinearLevel0},
+    {.name = "debug-lod", .description = "heat map of the LOD D = log2 L",
+     .family = FilterFamily::Classic, .shaderId = kFilterDebugLod, .manual = true, .debug = true},
+    {.name = "debug-aniso", .description = "heat map of the anisotropy ratio rho_max / rho_min",
+     .family = FilterFamily::Classic, .shaderId = kFilterDebugAniso, .manual = true, .debug = true},
+    {.name = "debug-cost", .description = "heat map of texels read per pixel (of the filter --cost-of names, default ewa)",
+     .family = FilterFamily::Aniso, .shaderId = kFilterDebugCost, .manual = true, .debug = true, .costOf = kFilterEwa},
 };
 
 const std::vector<FilterInfo>& allFilters() { return kFilters; }

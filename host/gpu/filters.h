@@ -1,4 +1,4 @@
-// filters.h — the filter table: stable names (DESIGN.md "Filter names"), which shader family and
+// filters.h — the filter table: stable names (docs/filters.md), which shader family and
 // specialization id renders each, the sampler it needs and its hardware twin.
 #pragma once
 
@@ -18,16 +18,17 @@ struct SamplerConfig {
   auto operator<=>(const SamplerConfig&) const = default;
 };
 
+/// One filter. The table (filters.cpp) names only what differs from these defaults.
 struct FilterInfo {
-  const char* name;
-  const char* description;
-  FilterFamily family;
-  int shaderId;          // kFilter* of shared.h (the family shader's specialization constant)
-  const char* twin;      // the hardware mode it should match or beat; "" for none
-  SamplerConfig sampler; // the sampler bound as sceneTexture
-  bool manual;           // filtering done in the shader (honours --derivs)
-  bool debug;            // a heat map, not an image of the scene
-  int costOf;            // debug-cost: the kFilter* whose cost it shows (-1 otherwise)
+  const char* name = "";
+  const char* description = "";
+  FilterFamily family = FilterFamily::Classic;
+  int shaderId = 0;              // kFilter* of shared.h (the family shader's specialization constant)
+  const char* twin = "";         // the hardware mode it should match or beat; "" for none
+  SamplerConfig sampler = {};    // the sampler bound as sceneTexture (default: trilinear)
+  bool manual = false;           // filtering done in the shader (honours --derivs)
+  bool debug = false;            // a heat map, not an image of the scene
+  int costOf = -1;               // debug-cost: the kFilter* whose cost it shows (-1 otherwise)
 };
 
 /// Every filter, in the order `texfilter filters` lists them and `compare --filters all` renders them.

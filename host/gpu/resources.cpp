@@ -78,13 +78,18 @@ void destroyImage(Image& image, const Device& device) {
   image = Image{};
 }
 
-VkCommandBuffer beginOneTimeCommands(const Device& device) {
+VkCommandBuffer allocateCommandBuffer(const Device& device) {
   VkCommandBufferAllocateInfo alloc = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = device.commandPool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
   VkCommandBuffer commands;
   VK_CHECK(vkAllocateCommandBuffers(device.device, &alloc, &commands));
+  return commands;
+}
+
+VkCommandBuffer beginOneTimeCommands(const Device& device) {
+  VkCommandBuffer commands = allocateCommandBuffer(device);
   VkCommandBufferBeginInfo begin = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   VK_CHECK(vkBeginCommandBuffer(commands, &begin));

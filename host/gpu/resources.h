@@ -26,6 +26,9 @@ void createImage(Image& image, const Device& device, uint32_t width, uint32_t he
                  VkFormat format, VkImageUsageFlags usage);
 void destroyImage(Image& image, const Device& device);
 
+/// A primary command buffer from the device's pool (free it with vkFreeCommandBuffers).
+VkCommandBuffer allocateCommandBuffer(const Device& device);
+
 /// Records into a fresh command buffer, submits it and waits.
 VkCommandBuffer beginOneTimeCommands(const Device& device);
 void endOneTimeCommands(const Device& device, VkCommandBuffer commands);
