@@ -181,7 +181,8 @@ static void finishFrame(Viewer& v) {
 /// The title at most every 0.25 s (or at once after a key); the camera after mouse or keys.
 static void refreshView(Viewer& v, double now) {
   if (now - v.lastTitle > 0.25 || v.state.titleDirty) {
-    const float* probe = v.probed ? probedStats(v.session->renderer) : nullptr;
+    // recordReadbacks copied the stats texel under the cursor to the start of the stats part.
+    const glm::vec2* probe = v.probed ? readbackStats(v.session->renderer) : nullptr;
     updateTitle(v.window, v.session->scene, v.state, v.msLeft, v.msRight, probe);
     v.lastTitle = now;
     v.state.titleDirty = false;

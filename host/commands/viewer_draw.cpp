@@ -109,8 +109,7 @@ bool recordScene(VkCommandBuffer cmd, Renderer& r, const Overlay& o, const ViewS
   if (queries.pool) writeTimestamp(cmd, queries, 2, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
 
   // Compose: copy the image, then the divider, then the lens and its frame.
-  transitionImage(cmd, r.color.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-  transitionImage(cmd, r.stats.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  recordTargetsForCopy(r, cmd);
   transitionImage(cmd, o.display.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
   VkImageCopy copy = {};
   copy.srcSubresource = copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -130,24 +129,13 @@ bool recordScene(VkCommandBuffer cmd, Renderer& r, const Overlay& o, const ViewS
 }
 
 void recordReadbacks(VkCommandBuffer cmd, Renderer& r, const Overlay& o, const ViewState& s, bool screenshot) {
-  VkBufferImageCopy copy = {};
-  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  if (screenshot) {
-    copy.bufferOffset = r.readbackLayout.colorOffset;
-    copy.imageExtent = {o.display.width, o.display.height, 1};
-    vkCmdCopyImageToBuffer(cmd, o.display.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.readback.buffer, 1, &copy);
-  }
-  if (s.cursorX >= 0) {
-    copy.bufferOffset = r.readbackLayout.statsOffset;
-    copy.imageOffset = {int(s.cursorX), int(s.cursorY), 0};
-    copy.imageExtent = {1, 1, 1};
-    vkCmdCopyImageToBuffer(cmd, r.stats.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.readback.buffer, 1, &copy);
-  }
+  if (screenshot) // the display image has the colour target's size and format
+    copyImageToBuffer(cmd, o.display.image, r.readback.buffer, r.readbackLayout.colorOffset, {0, 0},
+                      {o.display.width, o.display.height});
+  if (s.cursorX >= 0)
+    copyImageToBuffer(cmd, r.stats.image, r.readback.buffer, r.readbackLayout.statsOffset,
+                      {int(s.cursorX), int(s.cursorY)}, {1, 1});
   hostReadBarrier(cmd);
-}
-
-const float* probedStats(const Renderer& r) {
-  return reinterpret_cast<const float*>(static_cast<const uint8_t*>(r.readback.mapped) + r.readbackLayout.statsOffset);
 }
 
 void recordPresentBlit(VkCommandBuffer cmd, const Overlay& o, const Swapchain& sc, uint32_t index) {
@@ -161,11 +149,7 @@ void recordPresentBlit(VkCommandBuffer cmd, const Overlay& o, const Swapchain& s
 
 bool saveScreenshot(const Renderer& r, const std::string& path) {
   ImageF image;
-  image.width = r.width;
-  image.height = r.height;
-  image.pixels.resize(size_t(r.width) * r.height);
-  const uint8_t* bytes = static_cast<const uint8_t*>(r.readback.mapped);
-  std::memcpy(image.pixels.data(), bytes + r.readbackLayout.colorOffset, image.pixels.size() * sizeof(glm::vec4));
+  readbackColor(r, image);
   std::string error;
   if (!writeImage(image, path, error)) {
     printError(error);

@@ -34,8 +34,5 @@ void recordReadbacks(VkCommandBuffer commands, Renderer& renderer, const Overlay
 /// linear RGBA32F to the swapchain's sRGB) and leaves it PRESENT_SRC.
 void recordPresentBlit(VkCommandBuffer commands, const Overlay& overlay, const Swapchain& swapchain, uint32_t index);
 
-/// The stats texel under the cursor (texels read, D) as recordReadbacks left it.
-const float* probedStats(const Renderer& renderer);
-
 /// Writes the display image that recordReadbacks copied (linear floats, writeImage's formats).
 bool saveScreenshot(const Renderer& renderer, const std::string& path);

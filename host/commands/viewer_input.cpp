@@ -177,16 +177,16 @@ void printKeys() {
 }
 
 void updateTitle(GLFWwindow* window, const Scene& scene, const ViewState& s, double msLeft, double msRight,
-                        const float* probe) {
+                        const glm::vec2* probe) {
   char timing[64] = "";
   if (msLeft >= 0) {
     if (s.right >= 0) std::snprintf(timing, sizeof(timing), " - %.2f ms | %.2f ms", msLeft, msRight);
     else std::snprintf(timing, sizeof(timing), " - %.2f ms", msLeft);
   }
   char cursor[96] = "";
-  if (probe && s.cursorX >= 0 && probe[0] >= 0.0f) { // stats x < 0: no geometry under the cursor
-    if (probe[1] != tf::kNoLod) std::snprintf(cursor, sizeof(cursor), " - D %.2f, %.0f texels", probe[1], probe[0]);
-    else std::snprintf(cursor, sizeof(cursor), " - %.0f texels", probe[0]);
+  if (probe && s.cursorX >= 0 && probe->x >= 0.0f) { // stats x < 0: no geometry under the cursor
+    if (probe->y != tf::kNoLod) std::snprintf(cursor, sizeof(cursor), " - D %.2f, %.0f texels", probe->y, probe->x);
+    else std::snprintf(cursor, sizeof(cursor), " - %.0f texels", probe->x);
   }
   std::string title = "texfilter view - " + scene.name + " - " + s.filters[s.left]->name;
   if (s.right >= 0) title += std::string(" | ") + s.filters[s.right]->name;

@@ -58,4 +58,4 @@ void printKeys();
 /// "texfilter view - scene - filter | filter - ms | ms - D, texels - lens": probe is the stats
 /// texel under the cursor (texels read, D), or nullptr.
 void updateTitle(GLFWwindow* window, const Scene& scene, const ViewState& state, double msLeft, double msRight,
-                 const float* probe);
+                 const glm::vec2* probe);

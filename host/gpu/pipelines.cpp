@@ -120,6 +120,9 @@ static VkPipeline createPipeline(const Renderer& r, VkShaderModule vert, VkShade
   return pipeline;
 }
 
+// Every kSpec* of shared.h has its entry below (the ids run 0 .. kSpecCount - 1).
+static_assert(tf::kSpecRipmapSrgbBytes + 1 == tf::kSpecCount, "a new kSpec* needs its line in pipelineKey");
+
 static PipelineKey pipelineKey(const Renderer& r, const FilterInfo& filter, const RenderSettings& s) {
   PipelineKey key = {filter.family, {}};
   key.constants[tf::kSpecFilterId] = filter.shaderId;

@@ -170,29 +170,38 @@ void recordTargetsForDrawing(const Renderer& r, VkCommandBuffer cmd) {
   transitionImage(cmd, r.depth.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
 }
 
-static void recordReadback(const Renderer& r, VkCommandBuffer cmd) {
+void recordTargetsForCopy(const Renderer& r, VkCommandBuffer cmd) {
   transitionImage(cmd, r.color.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   transitionImage(cmd, r.stats.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-  VkBufferImageCopy copy = {};
-  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  copy.imageExtent = {uint32_t(r.width), uint32_t(r.height), 1};
-  copy.bufferOffset = r.readbackLayout.colorOffset;
-  vkCmdCopyImageToBuffer(cmd, r.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.readback.buffer, 1, &copy);
-  copy.bufferOffset = r.readbackLayout.statsOffset;
-  vkCmdCopyImageToBuffer(cmd, r.stats.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.readback.buffer, 1, &copy);
+}
+
+static void recordReadback(const Renderer& r, VkCommandBuffer cmd) {
+  recordTargetsForCopy(r, cmd);
+  VkExtent2D all = {uint32_t(r.width), uint32_t(r.height)};
+  copyImageToBuffer(cmd, r.color.image, r.readback.buffer, r.readbackLayout.colorOffset, {0, 0}, all);
+  copyImageToBuffer(cmd, r.stats.image, r.readback.buffer, r.readbackLayout.statsOffset, {0, 0}, all);
   hostReadBarrier(cmd);
 }
 
-static void copyReadback(const Renderer& r, RenderOutput& output) {
-  size_t pixels = size_t(r.width) * r.height;
-  output.color.width = output.stats.width = r.width;
-  output.color.height = output.stats.height = r.height;
-  output.color.pixels.resize(pixels);
-  output.stats.pixels.resize(pixels);
+void readbackColor(const Renderer& r, ImageF& image) {
+  image.width = r.width;
+  image.height = r.height;
+  image.pixels.resize(size_t(r.width) * r.height);
   const uint8_t* bytes = static_cast<const uint8_t*>(r.readback.mapped);
-  std::memcpy(output.color.pixels.data(), bytes + r.readbackLayout.colorOffset, pixels * sizeof(glm::vec4));
-  const float* stats = reinterpret_cast<const float*>(bytes + r.readbackLayout.statsOffset);
-  for (size_t i = 0; i < pixels; ++i) output.stats.pixels[i] = glm::vec4(stats[2 * i], stats[2 * i + 1], 0.0f, 1.0f);
+  std::memcpy(image.pixels.data(), bytes + r.readbackLayout.colorOffset, image.pixels.size() * sizeof(glm::vec4));
+}
+
+const glm::vec2* readbackStats(const Renderer& r) {
+  return reinterpret_cast<const glm::vec2*>(static_cast<const uint8_t*>(r.readback.mapped) + r.readbackLayout.statsOffset);
+}
+
+static void copyReadback(const Renderer& r, RenderOutput& output) {
+  readbackColor(r, output.color);
+  const glm::vec2* stats = readbackStats(r);
+  output.stats.width = r.width;
+  output.stats.height = r.height;
+  output.stats.pixels.resize(output.color.pixels.size());
+  for (size_t i = 0; i < output.stats.pixels.size(); ++i) output.stats.pixels[i] = glm::vec4(stats[i], 0.0f, 1.0f);
 }
 
 /// What the device or the renderer cannot do for this filter and these settings, as an error.

@@ -109,6 +109,15 @@ bool renderFilter(Renderer& renderer, const FilterInfo& filter, const RenderSett
 /// are discarded): what recordFilterDraw expects before the first draw of a frame.
 void recordTargetsForDrawing(const Renderer& renderer, VkCommandBuffer commands);
 
+/// Records the barriers that make the colour and stats targets copy sources (TRANSFER_SRC_OPTIMAL)
+/// after drawing.
+void recordTargetsForCopy(const Renderer& renderer, VkCommandBuffer commands);
+
+/// The readback buffer's colour part as a width x height image, and its stats part (RG32F texels
+/// in row order): valid once a submit that copied into them has finished.
+void readbackColor(const Renderer& renderer, ImageF& image);
+const glm::vec2* readbackStats(const Renderer& renderer);
+
 /// Records one filter's draw into the caller's command buffer (the viewer's path: no submit, no
 /// timestamps, no readback). Renders with dynamic rendering into `area` of the colour, stats and
 /// depth targets, scissored to it; clear = true clears the area first, false loads what is there.

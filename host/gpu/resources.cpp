@@ -129,6 +129,16 @@ void memoryBarrier(VkCommandBuffer commands, VkPipelineStageFlags srcStage, VkAc
   vkCmdPipelineBarrier(commands, srcStage, dstStage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
+void copyImageToBuffer(VkCommandBuffer commands, VkImage image, VkBuffer buffer, VkDeviceSize offset, VkOffset2D origin,
+                       VkExtent2D extent) {
+  VkBufferImageCopy copy = {};
+  copy.bufferOffset = offset;
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageOffset = {origin.x, origin.y, 0};
+  copy.imageExtent = {extent.width, extent.height, 1};
+  vkCmdCopyImageToBuffer(commands, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &copy);
+}
+
 void hostReadBarrier(VkCommandBuffer commands) {
   memoryBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
                 VK_ACCESS_HOST_READ_BIT);

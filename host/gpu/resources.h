@@ -42,6 +42,11 @@ void transitionImage(VkCommandBuffer commands, VkImage image, VkImageLayout from
 void memoryBarrier(VkCommandBuffer commands, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
                    VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
 
+/// Copies `extent` texels of a colour image's level 0 from `origin` (the image in
+/// TRANSFER_SRC_OPTIMAL) into `buffer` at `offset`, tightly packed.
+void copyImageToBuffer(VkCommandBuffer commands, VkImage image, VkBuffer buffer, VkDeviceSize offset, VkOffset2D origin,
+                       VkExtent2D extent);
+
 /// Makes copies into host-visible buffers readable by the host once the submit has finished.
 void hostReadBarrier(VkCommandBuffer commands);
 
