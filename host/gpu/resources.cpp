@@ -78,13 +78,18 @@ void destroyImage(Image& image, const Device& device) {
   image = Image{};
 }
 
-VkCommandBuffer beginOneTimeCommands(const Device& device) {
+VkCommandBuffer allocateCommandBuffer(const Device& device) {
   VkCommandBufferAllocateInfo alloc = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = device.commandPool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
   VkCommandBuffer commands;
   VK_CHECK(vkAllocateCommandBuffers(device.device, &alloc, &commands));
+  return commands;
+}
+
+VkCommandBuffer beginOneTimeCommands(const Device& device) {
+  VkCommandBuffer commands = allocateCommandBuffer(device);
   VkCommandBufferBeginInfo begin = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   VK_CHECK(vkBeginCommandBuffer(commands, &begin));
@@ -122,6 +127,16 @@ void memoryBarrier(VkCommandBuffer commands, VkPipelineStageFlags srcStage, VkAc
   barrier.srcAccessMask = srcAccess;
   barrier.dstAccessMask = dstAccess;
   vkCmdPipelineBarrier(commands, srcStage, dstStage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+void copyImageToBuffer(VkCommandBuffer commands, VkImage image, VkBuffer buffer, VkDeviceSize offset, VkOffset2D origin,
+                       VkExtent2D extent) {
+  VkBufferImageCopy copy = {};
+  copy.bufferOffset = offset;
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageOffset = {origin.x, origin.y, 0};
+  copy.imageExtent = {extent.width, extent.height, 1};
+  vkCmdCopyImageToBuffer(commands, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &copy);
 }
 
 void hostReadBarrier(VkCommandBuffer commands) {
