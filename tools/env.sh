@@ -6,5 +6,5 @@ if [[ -z "${TEXFILTER_DEVICE:-}" && -z "${VK_DRIVER_FILES:-}" ]]; then
     if [[ -f "$icd" ]]; then export VK_DRIVER_FILES="$icd"; fi
   done
 fi
-# Same images on AVX and SSE machines (DESIGN.md: lavapipe determinism).
+# Same images on AVX and SSE machines (docs/testing.md: LP_NATIVE_VECTOR_WIDTH).
 export LP_NATIVE_VECTOR_WIDTH="${LP_NATIVE_VECTOR_WIDTH:-128}"

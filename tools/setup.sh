@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian packages texfilter needs (see ../shared/DESIGN.md, "Dependencies").
+# Installs the Debian packages texfilter needs (docs/architecture.md, "Dependencies").
 # Non-interactive and idempotent: runs apt-get only when a package is missing.
 set -euo pipefail
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-/// Exit codes of the command line (DESIGN.md: "The command line").
+/// Exit codes of the command line (docs/cli.md, "Exit codes").
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitNoDevice = 77 };
 
 #define VK_CHECK(call)                                                                          \

@@ -495,7 +495,7 @@ int main(int argc, char** argv) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Quality against the ground truth (issues 4 and 5), at a reduced size so the suite stays fast;
+// Quality against the ground truth (docs/filters.md, "Twins"), at a reduced size so the suite stays fast;
 // the full-size figures are in the README (tools/make-docs.sh).
 
 // The supersampled reference converges: doubling N per axis changes it less each time.

@@ -1,4 +1,4 @@
-# check_snippets.cmake — cmake -P script: the snippet rules of DESIGN.md that a regex can check,
+# check_snippets.cmake — cmake -P script: the snippet rules of docs/snippets.md that a regex can check,
 # for every SNIPPET_DIR/*.glsl:
 #   - a `use:` line in a comment (the signature users copy);
 #   - no #version (the user's shader has it);
