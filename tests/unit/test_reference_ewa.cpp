@@ -1,4 +1,4 @@
-// test_reference_ewa.cpp — the CPU reference of the EWA ellipse and weights (host/reference_ewa.h),
+// test_reference_ewa.cpp — the CPU reference of the EWA ellipse and weights (host/core/reference_ewa.h),
 // which mirrors shaders/include/texfilter/ewa.glsl step by step.
 #include "core/reference_ewa.h"
 
