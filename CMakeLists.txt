@@ -77,9 +77,15 @@ add_subdirectory(host/commands)
 
 # ---------------------------------------------------------------------------------------------
 
-install(TARGETS texfilter RUNTIME DESTINATION bin)
-install(FILES ${TEXFILTER_SPIRV} DESTINATION share/texfilter/shaders)
-install(DIRECTORY shaders/include/texfilter DESTINATION include)
+# Install components (docs/snippets.md, "Installing"):
+#   snippets  the GLSL snippets, the CMake package and the licence: what a shader project needs
+#             (cmake --install build --component snippets --prefix P)
+#   runtime   the texfilter binary and the harness SPIR-V it loads
+# A plain `cmake --install build` installs both.
+install(TARGETS texfilter RUNTIME DESTINATION bin COMPONENT runtime)
+install(FILES ${TEXFILTER_SPIRV} DESTINATION share/texfilter/shaders COMPONENT runtime)
+install(DIRECTORY shaders/include/texfilter DESTINATION include COMPONENT snippets)
+install(FILES LICENSE DESTINATION share/doc/texfilter COMPONENT snippets)
 include(cmake/package.cmake)
 
 if(TEXFILTER_TESTS)

@@ -26,4 +26,5 @@ write_basic_package_version_file(
 install(FILES
   ${CMAKE_BINARY_DIR}/cmake/texfilter-config.cmake
   ${CMAKE_BINARY_DIR}/cmake/texfilter-config-version.cmake
-  DESTINATION ${TEXFILTER_INSTALL_CMAKEDIR})
+  DESTINATION ${TEXFILTER_INSTALL_CMAKEDIR}
+  COMPONENT snippets)

@@ -28,14 +28,17 @@
 // pc.lodBias is applied to ripmap, ewa and ewa-approx by scaling the derivatives by 2^bias
 // (every log2-based level moves by bias; the ellipse grows with it). Not in lavapipe mode.
 #extension GL_GOOGLE_include_directive : require
+// subgroupMax of TF_EWA_APPROX_SUBGROUP_LOOP; extensions go before the first declaration.
+#extension GL_KHR_shader_subgroup_arithmetic : require
+// Snippet options, before the first texfilter include (harness.glsl includes lod.glsl).
+#define TF_RIPMAP_SRGB_BYTES (kRipmapSrgbBytes != 0)
+// Probe loops bounded per subgroup (uniform control flow: lavapipe samples per lane otherwise).
+#define TF_EWA_APPROX_SUBGROUP_LOOP
 #include "harness.glsl"
 
 #include "texfilter/lod.glsl"
-#define TF_RIPMAP_SRGB_BYTES (kRipmapSrgbBytes != 0)
 #include "texfilter/ripmap.glsl"
 #include "texfilter/ewa.glsl"
-// Probe loops bounded per subgroup (uniform control flow: lavapipe samples per lane otherwise).
-#define TF_EWA_APPROX_SUBGROUP_LOOP
 #include "texfilter/ewa_approx.glsl"
 
 // The debug-cost ramp (see the header).

@@ -4,12 +4,12 @@
 #define HARNESS_GLSL
 
 #extension GL_GOOGLE_include_directive : require
+// tf_derivs_quad_coarse (harnessDerivatives) broadcasts within the 2x2 quad. Extensions go before
+// any declaration (GLSL: before the first non-preprocessor token), so here, first.
+#extension GL_KHR_shader_subgroup_quad : require
 #include "shared.h"
 #include "harness_vertices.glsl"
-// tf_derivs_fine / tf_derivs_quad_coarse for harnessDerivatives (lod.glsl enables
-// GL_KHR_shader_subgroup_quad for the latter).
-#define TF_ENABLE_QUAD_DERIVS
-#include "texfilter/lod.glsl"
+#include "texfilter/lod.glsl" // tf_derivs_fine, tf_derivs_quad_coarse
 
 layout(constant_id = 0) const int kFilterId = 0;
 layout(constant_id = 1) const int kEmulation = 0; // kEmulate* bits of shared.h

@@ -8,13 +8,34 @@ add_library(texfilter_testkit STATIC ${CMAKE_CURRENT_LIST_DIR}/testkit.cpp)
 target_include_directories(texfilter_testkit PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(texfilter_testkit PUBLIC texfilter_core)
 
+# The vertex shader and the aniso family compiled with TF_EWA_LAVAPIPE_MAX_TEXELS=8, for the
+# hard-cap test (Gpu.EwaCapsBoundTexelsRead loads them through TEXFILTER_SHADER_DIR).
+set(texfilter_cap_dir ${CMAKE_BINARY_DIR}/tests/shaders-ewa-lavapipe-cap8)
+set(texfilter_cap_spirv)
+foreach(name scene.vert aniso.frag)
+  set(spv ${texfilter_cap_dir}/${name}.spv)
+  add_custom_command(
+    OUTPUT ${spv}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${texfilter_cap_dir}
+    COMMAND ${GLSLC} --target-env=vulkan1.2 -O -Werror -DTF_EWA_LAVAPIPE_MAX_TEXELS=8
+            -I ${CMAKE_SOURCE_DIR}/shaders -I ${CMAKE_SOURCE_DIR}/shaders/include
+            -MD -MF ${spv}.d -o ${spv} ${CMAKE_SOURCE_DIR}/shaders/${name}
+    DEPENDS ${CMAKE_SOURCE_DIR}/shaders/${name}
+    DEPFILE ${spv}.d
+    COMMENT "glslc ${name} (TF_EWA_LAVAPIPE_MAX_TEXELS=8)"
+    VERBATIM)
+  list(APPEND texfilter_cap_spirv ${spv})
+endforeach()
+add_custom_target(texfilter_test_shaders_cap8 DEPENDS ${texfilter_cap_spirv})
+
 add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TEXFILTER_TEST_OUT_DIR="${CMAKE_BINARY_DIR}/tests/gpu"
+  TEXFILTER_CAP8_SHADER_DIR="${texfilter_cap_dir}"
   TEXFILTER_EXE="$<TARGET_FILE:texfilter>")
-add_dependencies(texfilter_gpu_tests texfilter)
+add_dependencies(texfilter_gpu_tests texfilter texfilter_test_shaders_cap8)
 
 # name | gtest filter | labels
 set(texfilter_gpu_groups
@@ -25,7 +46,8 @@ set(texfilter_gpu_groups
   "gpu.determinism|Gpu.RendersAreBitIdentical|gpu,determinism"
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
-  "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality")
+  "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
+  "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a
 # new TEST_F always runs somewhere; it runs none while the list covers them all.
 set(texfilter_gpu_listed)

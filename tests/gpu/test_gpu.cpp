@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -275,6 +276,46 @@ TEST_F(Gpu, DegenerateDerivativesStayFinite) {
         EXPECT_EQ(badStats, 0u) << fs::path(path).filename() << " " << f.name << ": NaN/Inf stats";
       }
     }
+  }
+}
+
+// The EWA cost caps are hard: however large the footprint, tf_ewa reads at most TF_EWA_MAX_TEXELS
+// (512) texels and tf_ewa_lavapipe visits, hence reads, at most TF_EWA_LAVAPIPE_MAX_TEXELS (16384
+// by default; 8 in shaders compiled with -DTF_EWA_LAVAPIPE_MAX_TEXELS=8). The scene's quad repeats
+// its uv 1e20 times across 32 pixels: derivatives of ~2e20 texels per pixel (tf_ewa_sanitize
+// scales them to 1e8). The stats' x is the texels the shader counted per pixel; the colour is a
+// normalised weighted average of the checker's texels (in [0, 1]), so it must lie in [0, 1]: float
+// rounding is monotonic, so sum(w c) <= sum(w) for c <= 1; 1e-6 leaves room for the ulps of the
+// two-level mix(c0, c1, f).
+TEST_F(Gpu, EwaCapsBoundTexelsRead) {
+  Scene scene = loadOrDie(sourcePath("tests/gpu/cases/huge-footprint.toml"));
+  struct Case { const char* what; int emulation; int cap; const char* shaderDir; };
+  for (Case c : {Case{"ewa", 0, 512, nullptr}, Case{"ewa --emulate-lavapipe", tf::kEmulateLavapipe, 16384, nullptr},
+                 Case{"ewa --emulate-lavapipe, cap 8", tf::kEmulateLavapipe, 8, TEXFILTER_CAP8_SHADER_DIR}}) {
+    // The renderer loads its shaders from TEXFILTER_SHADER_DIR when set (render.cpp).
+    if (c.shaderDir) setenv("TEXFILTER_SHADER_DIR", c.shaderDir, 1);
+    RenderOutput out;
+    {
+      Render r(scene, 32, 32);
+      RenderSettings s;
+      s.emulation = c.emulation;
+      out = r.run("ewa", s);
+    }
+    if (c.shaderDir) unsetenv("TEXFILTER_SHADER_DIR");
+    ASSERT_EQ(out.stats.pixels.size(), 32u * 32u) << c.what;
+    float most = 0.0f, fewest = 1e30f, outside = 0.0f;
+    for (size_t i = 0; i < out.stats.pixels.size(); ++i) {
+      float texels = out.stats.pixels[i].x;
+      most = std::max(most, texels);
+      fewest = std::min(fewest, texels);
+      const glm::vec4 p = out.color.pixels[i];
+      outside = std::max({outside, -p.r, p.r - 1.0f, -p.g, p.g - 1.0f, -p.b, p.b - 1.0f});
+    }
+    std::printf("[caps] %-30s texels per pixel %.0f..%.0f (cap %d)\n", c.what, fewest, most, c.cap);
+    EXPECT_LE(most, float(c.cap)) << c.what << ": more texels than the cap";
+    EXPECT_GE(fewest, 1.0f) << c.what << ": a pixel read nothing (the quad fills the screen)";
+    EXPECT_LE(outside, 1e-6f) << c.what << ": a colour outside the texels' range [0, 1]";
+    EXPECT_EQ(countNonFinite(out.color), 0u) << c.what;
   }
 }
 

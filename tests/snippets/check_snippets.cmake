@@ -1,9 +1,11 @@
-# check_snippets.cmake — cmake -P script: the snippet rules of DESIGN.md that a regex can check,
-# for every SNIPPET_DIR/*.glsl:
+# check_snippets.cmake — cmake -P script: the snippet rules that a regex can check, for every
+# SNIPPET_DIR/*.glsl (the header template itself: tools/snippet-index.py --check):
 #   - a `use:` line in a comment (the signature users copy);
 #   - no #version (the user's shader has it);
+#   - no #extension: GLSL wants extension directives before the first declaration, which a file
+#     included after other code cannot honour; the user's shader enables what a header asks for;
 #   - an include guard: the first directive is #ifndef G, the second #define G, the last #endif;
-#   - every #define name starts with TF_;
+#   - every #define name starts with TF_, or tf_ for a function-like macro (an entry point);
 #   - every global (brace depth 0) function, const and struct name starts with tf_ or TF_.
 # Notes (not failures): snippets without a tests/snippets/consumer_<name>.frag.
 # Arguments: -DSNIPPET_DIR= [-DCONSUMER_DIR=]
@@ -61,8 +63,12 @@ foreach(path ${snippets})
       if(directive STREQUAL "version")
         string(APPEND errors "${file}:${lineno}: #version in a snippet (the user's shader has it)\n")
       endif()
-      if(directive STREQUAL "define" AND NOT name MATCHES "^TF_")
-        string(APPEND errors "${file}:${lineno}: #define ${name}: names must start with TF_\n")
+      if(directive STREQUAL "extension")
+        string(APPEND errors "${file}:${lineno}: #extension in a snippet (the user's shader enables it, before any declaration)\n")
+      endif()
+      if(directive STREQUAL "define" AND NOT name MATCHES "^TF_"
+         AND NOT (name MATCHES "^tf_" AND code MATCHES "#[ \t]*define[ \t]+${name}\\("))
+        string(APPEND errors "${file}:${lineno}: #define ${name}: names must start with TF_ (tf_ for a function-like macro)\n")
       endif()
       continue()
     endif()

@@ -1,9 +1,11 @@
 #version 460
-// A compute-shader user (no derivatives in this stage): -DTF_NO_DERIVATIVES leaves out lod.glsl's
-// tf_derivs_* helpers (dFdx), and the uv derivatives come from the shader's own pixel mapping.
+// A compute-shader user (no derivatives in this stage): lod.glsl's tf_derivs_* are macros, so
+// including it needs no option; the uv derivatives come from the shader's own pixel mapping.
 // Every snippet that takes explicit derivatives works here: lod, bilinear, trilinear (exact and
-// textureLod / textureGrad paths), ewa, ewa_approx, ripmap, barycentric, srgb.
+// textureLod / textureGrad paths), ewa, ewa_approx, ripmap, barycentric, srgb. The extension is
+// for the _options variant's TF_EWA_APPROX_SUBGROUP_LOOP (enabling it costs nothing otherwise).
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "texfilter/lod.glsl"
 #include "texfilter/trilinear.glsl"
 #include "texfilter/ewa.glsl"

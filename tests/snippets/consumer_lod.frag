@@ -1,6 +1,7 @@
 #version 460
 // A minimal user shader: includes only texfilter/lod.glsl and calls each entry point.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_quad : require // tf_derivs_quad_coarse
 #include "texfilter/lod.glsl"
 
 layout(set = 0, binding = 0) uniform sampler2D tex;
@@ -18,10 +19,8 @@ void main() {
   float c = tf_lod_aniso(dx, dy, size, 16.0, eta) + tf_lod_aniso(cx, cy, size, 8.0);
   float d = tf_lod_lavapipe(dx, dy, size) + tf_anisotropy(dx, dy, size) + tf_fast_log2(2.0);
   float e = tf_lod_quantize(tf_lod_bias_clamp(a, 0.5, 0.0, 8.0), 4);
-#ifdef TF_ENABLE_QUAD_DERIVS
   vec2 qx, qy;
   tf_derivs_quad_coarse(uv, qx, qy);
   e += tf_lod(qx, qy, size);
-#endif
   outColor = vec4(a + eta, b, c + d, e);
 }

@@ -1,32 +1,32 @@
-// texfilter/barycentric.glsl — barycentric coordinates of a point in a triangle and
-// perspective-correct interpolation of vertex attributes (what the rasterizer does for a plain
-// `in` varying, done by hand: for vertex pulling, visibility buffers, ray hits, custom raster).
+// texfilter/barycentric.glsl: barycentric coordinates, perspective-correct interpolation.
+// SPDX-License-Identifier: MIT
 //
-// use: vec3  tf_barycentric(vec2 p, vec2 a, vec2 b, vec2 c)        // (alpha, beta, gamma)
-// use: float tf_signed_area(vec2 a, vec2 b, vec2 c)
-// use: vec3  tf_perspective_weights(vec3 screen_bary, vec3 inv_w)
-// use: T     tf_interpolate(vec3 weights, T va, T vb, T vc)         // T: float, vec2, vec3, vec4
-// use: T     tf_interpolate_perspective(vec3 screen_bary, vec3 inv_w, T va, T vb, T vc)
+// What the rasterizer does for a plain `in` varying, done by hand: for vertex pulling,
+// visibility buffers, ray hits or a custom rasterizer.
 //
-// Formulas (the classic lecture's barycentric interpolation; Vulkan spec "Basic Polygon
-// Rasterization" for the perspective-correct form):
-//   signed area A(a, b, c) = ((b - a) x (c - a)) / 2 (2D cross product; > 0 counter-clockwise
-//   in a y-up frame).
-//   alpha = A(p, b, c) / A(a, b, c), beta = A(a, p, c) / A(a, b, c), gamma = 1 - alpha - beta;
-//   p = alpha a + beta b + gamma c, and alpha + beta + gamma = 1 exactly.
-//   Perspective-correct: an attribute is affine in screen space only after division by w, so with
-//   screen-space barycentrics (alpha, beta, gamma) and the vertices' clip w:
-//   weight_i = bary_i / w_i / sum_j(bary_j / w_j); f = sum_i weight_i f_i.
-//   Interpolating f with the screen-space barycentrics directly is the affine (noperspective)
-//   error: textures swim and bend on a quad seen at a steep angle.
+// use: vec3 tf_barycentric(vec2 p, vec2 a, vec2 b, vec2 c)                 // (alpha, beta, gamma)
+// use: float tf_signed_area(vec2 a, vec2 b, vec2 c)                        // > 0 counter-clockwise
+// use: vec3 tf_perspective_weights(vec3 screen_bary, vec3 inv_w)
+// use: T tf_interpolate(vec3 weights, T va, T vb, T vc)              // T: float, vec2, vec3, vec4
+// use: T tf_interpolate_perspective(vec3 screen_bary, vec3 inv_w, T va, T vb, T vc)
+//            // T: float, vec2, vec3, vec4
 //
-// Degenerate input: a triangle whose area is 0 (collinear or coincident vertices) or not finite
-// relative to its edge lengths (|2A| <= TF_BARY_EPSILON * longest edge^2) gives (1/3, 1/3, 1/3),
-// the centroid weights: finite, summing to 1, so interpolated attributes stay in their range.
-// tf_perspective_weights returns screen_bary unchanged when sum(bary_i / w_i) is 0 or not finite.
+// inv_w: the vertices' 1 / w (clip w). A degenerate triangle (|2A| <= TF_BARY_EPSILON times
+// the longest edge squared, or not finite) gives the centroid (1/3, 1/3, 1/3);
+// tf_perspective_weights returns screen_bary when sum(bary_i / w_i) is 0 or not finite.
 //
-// Options (#define before the #include):
-//   TF_BARY_EPSILON   relative area threshold of a degenerate triangle (default 1e-7)
+// options (#define before the first texfilter #include):
+//   TF_BARY_EPSILON = 1e-7    relative area below which a triangle is degenerate
+//
+// formula: A(a, b, c) = ((b - a) x (c - a)) / 2; alpha = A(p, b, c) / A(a, b, c),
+//   beta = A(a, p, c) / A(a, b, c), gamma = 1 - alpha - beta. Perspective-correct:
+//   weight_i = (bary_i / w_i) / sum_j(bary_j / w_j), f = sum_i weight_i f_i (interpolating with
+//   the screen-space bary directly is the affine error).
+//
+// requires: GLSL 130, GLSL ES 300 (isinf)
+//
+// cite: Vulkan spec, "Basic Polygon Rasterization"; the lecture's barycentric interpolation.
+//   More: docs/snippets.md.
 #ifndef TF_BARYCENTRIC_GLSL
 #define TF_BARYCENTRIC_GLSL
 

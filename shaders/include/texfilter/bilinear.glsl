@@ -1,37 +1,34 @@
-// texfilter/bilinear.glsl — magnification by hand: nearest and bilinear reconstruction of one mip
-// level from texelFetch, with the wrap modes handled explicitly (no sampler state involved).
+// texfilter/bilinear.glsl: nearest and bilinear reconstruction of one mip level by hand.
+// SPDX-License-Identifier: MIT
 //
-// use: int  tf_wrap(int i, int n, int mode)                             // mode: TF_WRAP_*
-// use: ivec2 tf_wrap_pair(int i, int n, int mode)                       // (wrap(i), wrap(i + 1))
-// use: int  tf_wrap_next(int wrapped, int next, int n, int mode)         // row scans: no modulo
-// use: ivec2 tf_level_size(sampler2D t, int level)                      // max(1, size0 >> level)
-// use: vec2 tf_finite_clamp(vec2 v, float limit)                        // NaN -> 0, +-limit
-// use: vec2 tf_reduce_uv(vec2 uv, int wrap)                             // finite, period-reduced
-// use: vec4 tf_nearest(sampler2D t, vec2 uv, int level [, int wrap])     // 1 texel
-// use: vec4 tf_bilinear(sampler2D t, vec2 uv, int level [, int wrap])    // 4 texels
+// texelFetch on one level, with the wrap modes applied in the shader (no sampler state), and
+// the wrap and uv helpers the footprint filters (trilinear, ripmap, ewa) share.
 //
-// uv is normalized (0..1 across the level); level must be a valid level of t
-// (0 <= level < textureQueryLevels(t)). wrap is TF_WRAP_REPEAT, TF_WRAP_CLAMP or TF_WRAP_MIRROR
-// (the values of the harness's kWrap*: 0, 1, 2); without it TF_DEFAULT_WRAP is used.
+// use: vec4 tf_nearest(sampler2D t, vec2 uv, int level [, int wrap])        // 1 texel
+// use: vec4 tf_bilinear(sampler2D t, vec2 uv, int level [, int wrap])       // 4 texels
+// use: int tf_wrap(int i, int n, int mode)                                  // mode: TF_WRAP_*
+// use: ivec2 tf_wrap_pair(int i, int n, int mode)                      // (wrap(i), wrap(i + 1))
+// use: int tf_wrap_next(int wrapped, int next, int n, int mode)             // row scans: no modulo
+// use: ivec2 tf_level_size(sampler2D t, int level)                     // max(1, size0 >> level)
+// use: vec2 tf_finite_clamp(vec2 v, float limit)                            // NaN -> 0, +-limit
+// use: vec2 tf_reduce_uv(vec2 uv, int wrap)                            // finite, period-reduced
 //
-// Formulas (Vulkan spec, "Texel Filtering" and "Wrapping Operation"; the lecture's
-// "lerp twice horizontally, once vertically"):
-//   texel space u = uv.x * width, v = uv.y * height; texel i covers [i, i + 1), centre i + 0.5.
-//   nearest:  i = floor(u), j = floor(v).
-//   bilinear: i0 = floor(u - 0.5), alpha = fract(u - 0.5), i1 = i0 + 1 (same for j, beta);
-//             top = lerp(T[i0,j0], T[i1,j0], alpha); bottom = lerp(T[i0,j1], T[i1,j1], alpha);
-//             result = lerp(top, bottom, beta).
-//   wrap (n texels): repeat i mod n; clamp (to edge) clamp(i, 0, n - 1);
-//   mirror (mirrored repeat) (n - 1) - mirror((i mod 2n) - n), mirror(a) = a >= 0 ? a : -(1 + a).
+// uv is normalized (0..1 across the level); level must lie in [0, textureQueryLevels(t)).
+// wrap: TF_WRAP_REPEAT (0), TF_WRAP_CLAMP (1) or TF_WRAP_MIRROR (2); without it TF_DEFAULT_WRAP.
+// NaN or huge uv are made safe, so texelFetch never gets an out-of-range coordinate.
 //
-// Non-finite or huge uv are made safe (NaN -> 0, texel coordinates clamped to +-2^24) so that
-// texelFetch never gets an out-of-range coordinate. tf_reduce_uv is the uv step the footprint
-// filters (texfilter/ripmap.glsl, texfilter/ewa.glsl) take first: NaN -> 0, clamped to +-16384,
-// then reduced by the wrap mode's period (repeat: fract(uv); mirror: uv mod 2; clamp: to [-1, 2]),
-// which is exact in the texel indices and keeps float precision for large uv.
+// options (#define before the first texfilter #include):
+//   TF_DEFAULT_WRAP = TF_WRAP_REPEAT     wrap mode of every overload without a wrap argument
 //
-// Options (#define before the #include):
-//   TF_DEFAULT_WRAP   wrap mode of the calls without a wrap argument (default TF_WRAP_REPEAT)
+// formula: texel i covers [i, i + 1), centre i + 0.5; nearest: i = floor(u), u = uv.x * width;
+//   bilinear: i0 = floor(u - 0.5), alpha = fract(u - 0.5), lerp(lerp(T00, T10, alpha),
+//   lerp(T01, T11, alpha), beta); repeat: i mod n; clamp: clamp(i, 0, n - 1); mirror:
+//   (n - 1) - mirror((i mod 2n) - n), mirror(a) = a >= 0 ? a : -(1 + a).
+//
+// requires: GLSL 130, GLSL ES 300 (texelFetch, integer operations)
+//
+// cite: Vulkan spec, "Texel Filtering" and "Wrapping Operation"; the lecture's "lerp twice
+//   horizontally, once vertically". More: docs/snippets.md.
 #ifndef TF_BILINEAR_GLSL
 #define TF_BILINEAR_GLSL
 

@@ -1,68 +1,49 @@
-// texfilter/ewa.glsl — elliptical weighted average (EWA) texture filtering by hand (texelFetch).
+// texfilter/ewa.glsl: elliptical weighted average (EWA) filtering by hand, with texelFetch.
+// SPDX-License-Identifier: MIT
 //
-// A pixel's footprint in texture space is an ellipse: the image of the pixel's circle under the
-// screen -> texture Jacobian J = [duv_dx duv_dy] (in texels). EWA averages the texels whose
-// centres lie inside it with Gaussian weights of their elliptical radius. This is the exact
-// path: it reads every texel in the ellipse on the two mip levels around the minor axis's size
-// and blends them like trilinear, with the eccentricity clamped so the cost is bounded.
+// A pixel's footprint in texture space is an ellipse, the image of its circle under the
+// Jacobian J = [duv_dx duv_dy]. tf_ewa averages the texels inside it with Gaussian weights, on
+// the two levels around the minor axis's size, with the eccentricity clamped so the cost is
+// bounded. tf_ewa_lavapipe is the EWA that lavapipe's sampler runs (one level, no clamp).
 //
-// use:
-//   vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso);
-//   vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso, int wrap);
-//   vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso, int wrap,
-//               out int texels, out float lod);          // texels read, the (fractional) level
-//   vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy);
-//   vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap);
-//   vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap,
-//                        out int texels, out float lod);
-//   helpers: vec4 tf_ewa_conic(vec2 jx, vec2 jy)           // (A, B, C, F) with the +1 term
-//            vec4 tf_ewa_axes(vec2 jx, vec2 jy)            // (major dir xy, major, minor)
-//            vec4 tf_ewa_clamp(vec4 axes, float max_aniso) // eccentricity clamp
-//            vec4 tf_ewa_level_conic(vec4 axes, vec2 scale) // (A, B, C, F) of a level
-//            float tf_ewa_weight(float r2)                  // exp(-alpha r2)
-//   t:         the texture with its mip chain (the sampler's filter does not matter: texelFetch)
-//   duv_dx/dy: screen-space derivatives of uv;  max_aniso: the largest major/minor ratio (>= 1)
-//   wrap:      TF_WRAP_REPEAT (default), TF_WRAP_CLAMP or TF_WRAP_MIRROR (texfilter/bilinear.glsl)
+// use: vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso
+//            [, int wrap [, out int texels, out float lod]])      // texels read, fractional level
+// use: vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy
+//            [, int wrap [, out int texels, out float lod]])
+// use: vec4 tf_ewa_footprint(vec2 duv_dx, vec2 duv_dy, vec2 base_size, float max_aniso)
+//            // the clamped axes, as tf_ewa_axes returns them
+// use: vec4 tf_ewa_conic(vec2 jx, vec2 jy)                  // (A, B, C, F), with the +1 term
+// use: vec4 tf_ewa_axes(vec2 jx, vec2 jy)                   // (major direction, major, minor)
+// use: vec4 tf_ewa_clamp(vec4 axes, float max_aniso)        // eccentricity clamp
+// use: vec4 tf_ewa_level_conic(vec4 axes, vec2 scale)       // (A, B, C, F) of a level
+// use: float tf_ewa_weight(float r2)                        // exp(-alpha r2)
 //
-// Options (#define before the #include):
-//   TF_EWA_ALPHA      Gaussian falloff alpha, weight = exp(-alpha r^2)            (default 2.0)
-//   TF_EWA_RADIUS     screen-space radius, in pixels, of the circle whose image is the ellipse
-//                     (default 0.70). Heckbert's and pbrt's choice is 1.0, the unit circle:
-//                     with exp(-2 r^2) cut at r = 1 that prefilter has a per-axis variance of
-//                     0.172 R^2 px^2 (a 2D Gaussian of sigma R/2 truncated at 2 sigma:
-//                     sigma^2 (1 - 2 e^-2 / (1 - e^-2))), 0.172 px^2 for R = 1: twice the
-//                     1/12 px^2 of a one-pixel box, the pixel filter of the supersampled truth,
-//                     so the unit circle visibly overblurs. R = 0.70 matches the box's variance.
-//   TF_EWA_USE_TABLE  weights from a 33-entry table, linearly interpolated, instead of exp()
-//                     (off by default: exp is one or two instructions on a GPU; a table lookup
-//                     is an indexed load. Measured on lavapipe, plane 1280x720: the table made
-//                     ewa 4.4x slower (701 vs 151 ms; the array lives in memory there).)
-//   TF_EWA_MAX_TEXELS hard cap on texels read per pixel, both levels together   (default 512)
-//                     (with max_aniso 16 the worst case is about 400: minor axis in [1, 2) texels
-//                     at the finer level, +1 reconstruction, major 16x the minor; a footprint
-//                     whose estimate is above the cap is moved to coarser levels first, so the
-//                     cap only truncates in pathological cases)
-//   TF_EWA_LAVAPIPE_MAX_TEXELS  loop guard of the lavapipe-compatible mode, which has no
-//                     eccentricity clamp and hence no natural bound           (default 16384)
+// t: the texture with its mip chain (any sampler: texelFetch); max_aniso: the largest major /
+// minor ratio (>= 1); wrap: TF_WRAP_* (texfilter/bilinear.glsl), default TF_DEFAULT_WRAP;
+// jx, jy: derivative vectors in texels; axes: the xyzw that tf_ewa_axes returns.
 //
-// Formula (Heckbert 1989), derivatives in texels of the level: (ux, vx) = duv_dx * size,
-// (uy, vy) = duv_dy * size;
-//   A = vx^2 + vy^2 + 1,  B = -2 (ux vx + uy vy),  C = ux^2 + uy^2 + 1,  F = A C - B^2 / 4
-//   Q(U, V) = A U^2 + B U V + C V^2, U, V = texel centre minus the sample point;
-//   r^2 = Q / F <= 1 inside the ellipse;  weight = exp(-alpha r^2);  colour = sum w c / sum w.
-// The +1 adds a unit-variance reconstruction Gaussian to the footprint's (J J^T + I), so the
-// ellipse never gets thinner than one texel (magnification stays smooth). The axes come from the
-// footprint alone (J J^T): its eigenvalues are major^2 and minor^2. The clamp widens the minor
-// axis to major / max_aniso; the level is log2(minor) clamped to the chain; at each of the two
-// levels the ellipse is rebuilt from the clamped axes in that level's texels, plus the +1.
-// The scan covers the rows of the ellipse's bounding box (half-height sqrt(A), half-width
-// sqrt(C)) and, per row, only the span where Q <= F: U = -B V / (2A) +- sqrt(F (A - V^2)) / A.
+// options (#define before the first texfilter #include):
+//   TF_EWA_ALPHA = 2.0                  Gaussian falloff: weight = exp(-alpha r^2)
+//   TF_EWA_RADIUS = 0.70                pixel radius whose image is the ellipse (0.70: the
+//        variance of a one-pixel box filter; Heckbert's 1.0 blurs more)
+//   TF_EWA_USE_TABLE (flag)             weights from a 33-entry table instead of exp()
+//   TF_EWA_MAX_TEXELS = 512             hard cap on texels tf_ewa reads, both levels together
+//   TF_EWA_LAVAPIPE_MAX_TEXELS = 16384  hard cap on texels tf_ewa_lavapipe visits (>= 4)
 //
-// Papers: P. Heckbert, "Fundamentals of Texture Mapping and Image Warping", MS thesis, UC
-// Berkeley 1989, section 3.5.5 (EWA, the +1 term, the bounding-box scan); N. Greene and
-// P. Heckbert 1986 (EWA); pbrt-v4 src/pbrt/util/mipmap.cpp (eccentricity clamp, level from the
-// minor axis, two-level blend); P. Mavridis and G. Papaioannou, "High Quality Elliptical Texture
-// Filtering on GPU" (I3D 2011) for EWA on the GPU.
+// formula: derivatives in texels of the level, (ux, vx) = duv_dx * size, (uy, vy) likewise;
+//   A = vx^2 + vy^2 + 1, B = -2 (ux vx + uy vy), C = ux^2 + uy^2 + 1, F = A C - B^2 / 4;
+//   r^2 = (A U^2 + B U V + C V^2) / F <= 1 inside, U, V the texel centre minus the sample point;
+//   colour = sum w c / sum w, w = exp(-alpha r^2). The +1 adds a one-texel reconstruction
+//   Gaussian. Axes from J J^T (eigenvalues major^2, minor^2); minor widened to
+//   major / max_aniso; level log2(minor); two levels blended by its fraction; scan of the
+//   ellipse's rows, per row the span U = -B V / (2A) +- sqrt(F (A - V^2)) / A.
+//
+// requires: GLSL 430, GLSL ES none (textureQueryLevels)
+//
+// cite: P. Heckbert, "Fundamentals of Texture Mapping and Image Warping" (MS thesis, UC Berkeley
+//   1989), 3.5.5; N. Greene and P. Heckbert 1986; pbrt-v4 src/pbrt/util/mipmap.cpp (clamp, level,
+//   blend); P. Mavridis and G. Papaioannou, "High Quality Elliptical Texture Filtering on GPU"
+//   (I3D 2011); Mesa gallivm lp_bld_sample_soa.c (tf_ewa_lavapipe). More: docs/snippets.md.
 #ifndef TF_EWA_GLSL
 #define TF_EWA_GLSL
 
@@ -81,9 +62,20 @@
 #ifndef TF_EWA_LAVAPIPE_MAX_TEXELS
 #define TF_EWA_LAVAPIPE_MAX_TEXELS 16384
 #endif
-
-// Gaussian weight of a texel at squared elliptical radius r2 in [0, 1].
+#if TF_EWA_LAVAPIPE_MAX_TEXELS < 4
+#error "TF_EWA_LAVAPIPE_MAX_TEXELS must be at least 4 (the bilinear fallback reads 4 texels)"
+#endif
+// A flag: defined (to anything) before the include is on. From here on it reads 1 or 0, so a
+// #define of it after this file fails as a macro redefinition instead of being ignored.
 #ifdef TF_EWA_USE_TABLE
+#undef TF_EWA_USE_TABLE
+#define TF_EWA_USE_TABLE 1
+#else
+#define TF_EWA_USE_TABLE 0
+#endif
+
+/// Gaussian weight of a texel at squared elliptical radius r2 in [0, 1]: exp(-TF_EWA_ALPHA r2).
+#if TF_EWA_USE_TABLE
 #define TF_EWA_T(i) exp(-float(TF_EWA_ALPHA) * float(i) / 32.0)
 const float TF_EWA_TABLE[33] = float[33](
     TF_EWA_T(0), TF_EWA_T(1), TF_EWA_T(2), TF_EWA_T(3), TF_EWA_T(4), TF_EWA_T(5), TF_EWA_T(6),
@@ -104,11 +96,11 @@ float tf_ewa_weight(float r2) {
 }
 #endif
 
-// Derivatives as the filter accepts them, as texfilter/lod.glsl treats a footprint: a NaN
-// component is 0 (no footprint along it); +-Inf and huge ones are clamped to +-1e30, so an
-// unbounded footprint gives the blurriest result (the coarsest level), not the sharpest; then
-// footprints above 1e8 texels are scaled down to 1e8, keeping their directions, so no product
-// below overflows.
+/// Derivatives as the filter accepts them, as texfilter/lod.glsl treats a footprint: a NaN
+/// component is 0 (no footprint along it); +-Inf and huge ones are clamped to +-1e30, so an
+/// unbounded footprint gives the blurriest result (the coarsest level), not the sharpest; then
+/// footprints above 1e8 texels are scaled down to 1e8, keeping their directions, so no product
+/// below overflows.
 void tf_ewa_sanitize(inout vec2 jx, inout vec2 jy) {
   vec4 j = vec4(jx, jy);
   j = mix(j, vec4(0.0), isnan(j));
@@ -119,8 +111,8 @@ void tf_ewa_sanitize(inout vec2 jx, inout vec2 jy) {
   jy = j.zw;
 }
 
-// Heckbert's conic of two derivative vectors in texels, with the +1 reconstruction term:
-// returns (A, B, C, F) for A U^2 + B U V + C V^2 = F.
+/// Heckbert's conic of two derivative vectors in texels, with the +1 reconstruction term:
+/// returns (A, B, C, F) for A U^2 + B U V + C V^2 = F.
 vec4 tf_ewa_conic(vec2 jx, vec2 jy) {
   float A = jx.y * jx.y + jy.y * jy.y + 1.0;
   float B = -2.0 * (jx.x * jx.y + jy.x * jy.y);
@@ -128,8 +120,8 @@ vec4 tf_ewa_conic(vec2 jx, vec2 jy) {
   return vec4(A, B, C, A * C - 0.25 * B * B);
 }
 
-// Axes of the footprint's ellipse (no reconstruction term): returns (major direction (unit, in
-// texel space), major semi-axis, minor semi-axis), all in the texels jx, jy are given in.
+/// Axes of the footprint's ellipse (no reconstruction term): returns (major direction (unit, in
+/// texel space), major semi-axis, minor semi-axis), all in the texels jx, jy are given in.
 vec4 tf_ewa_axes(vec2 jx, vec2 jy) {
   // Compute the footprint's covariance J J^T = [[suu, suv], [suv, svv]]
   float suu = jx.x * jx.x + jy.x * jy.x;
@@ -150,29 +142,39 @@ vec4 tf_ewa_axes(vec2 jx, vec2 jy) {
   return vec4(dir, sqrt(major2), sqrt(minor2));
 }
 
-// Clamp ellipse eccentricity: widen the minor axis so that major / minor <= max_aniso (the
-// clamp triggers only strictly above max_aniso). max_aniso below 1 or NaN counts as 1.
+/// Clamp ellipse eccentricity: widen the minor axis so that major / minor <= max_aniso (the
+/// clamp triggers only strictly above max_aniso). max_aniso below 1 or NaN counts as 1.
 vec4 tf_ewa_clamp(vec4 axes, float max_aniso) {
   float k = max_aniso >= 1.0 ? max_aniso : 1.0;
   if (axes.z > k * axes.w) axes.w = axes.z / k;
   return axes;
 }
 
-// The conic (A, B, C, F) at a level: the axes scaled per axis by (level size / base size), plus
-// the +1 reconstruction term in that level's texels.
-// The semi-axis vectors are a Jacobian of the same ellipse, so this is tf_ewa_conic of them.
+/// The footprint as tf_ewa and tf_ewa_approx (texfilter/ewa_approx.glsl) filter it: the image of
+/// the radius-TF_EWA_RADIUS circle in texels of base_size (the level-0 size), sanitized, its
+/// axes (tf_ewa_axes) with the eccentricity clamped to max_aniso (tf_ewa_clamp).
+vec4 tf_ewa_footprint(vec2 duv_dx, vec2 duv_dy, vec2 base_size, float max_aniso) {
+  vec2 jx = duv_dx * (base_size * float(TF_EWA_RADIUS));
+  vec2 jy = duv_dy * (base_size * float(TF_EWA_RADIUS));
+  tf_ewa_sanitize(jx, jy);
+  return tf_ewa_clamp(tf_ewa_axes(jx, jy), max_aniso);
+}
+
+/// The conic (A, B, C, F) at a level: the axes scaled per axis by (level size / base size), plus
+/// the +1 reconstruction term in that level's texels.
+/// The semi-axis vectors are a Jacobian of the same ellipse, so this is tf_ewa_conic of them.
 vec4 tf_ewa_level_conic(vec4 axes, vec2 scale) {
   return tf_ewa_conic(axes.xy * axes.z * scale,                // major semi-axis vector
                       vec2(-axes.y, axes.x) * axes.w * scale); // minor semi-axis vector
 }
 
-// Estimated texels inside a conic: area pi sqrt(F) (sqrt(F) = product of the semi-axes), plus
-// one per row of the bounding box for the rounding of each row's span, plus slack.
+/// Estimated texels inside a conic: area pi sqrt(F) (sqrt(F) = product of the semi-axes), plus
+/// one per row of the bounding box for the rounding of each row's span, plus slack.
 float tf_ewa_estimate(vec4 conic) {
   return 3.14159265 * sqrt(conic.w) + 2.0 * sqrt(conic.x) + 2.0;
 }
 
-// EWA over one level with the level's conic; reads at most `budget` texels; adds to `texels`.
+/// EWA over one level with the level's conic; reads at most `budget` texels; adds to `texels`.
 vec4 tf_ewa_level(sampler2D t, vec2 uv, int level, vec4 conic, int wrap, int budget,
                   inout int texels) {
   ivec2 size = tf_level_size(t, level);
@@ -222,20 +224,16 @@ vec4 tf_ewa_level(sampler2D t, vec2 uv, int level, vec4 conic, int wrap, int bud
   return texelFetch(t, ivec2(tf_wrap(n.x, size.x, wrap), tf_wrap(n.y, size.y, wrap)), level);
 }
 
+/// EWA of t at uv (see the header): the clamped ellipse on the two levels around log2(minor),
+/// blended by its fraction; a footprint whose estimated cost is above TF_EWA_MAX_TEXELS moves to
+/// coarser levels first, and the scan stops at the cap. texels: texels read; lod: the level.
 vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso, int wrap,
             out int texels, out float lod) {
   texels = 0;
   uv = tf_reduce_uv(uv, wrap);
-  // Convert the derivatives to texels of level 0
+  // The ellipse's axes in texels of level 0, eccentricity clamped
   vec2 base = vec2(textureSize(t, 0));
-  vec2 jx = duv_dx * (base * float(TF_EWA_RADIUS)); // the image of the radius-R circle
-  vec2 jy = duv_dy * (base * float(TF_EWA_RADIUS));
-  tf_ewa_sanitize(jx, jy);
-
-  // Compute EWA ellipse axes
-  vec4 axes = tf_ewa_axes(jx, jy);
-  // Clamp ellipse eccentricity
-  axes = tf_ewa_clamp(axes, max_aniso);
+  vec4 axes = tf_ewa_footprint(duv_dx, duv_dy, base, max_aniso);
 
   // Choose the level from the minor axis: D = log2(minor), clamped to the chain
   int last = textureQueryLevels(t) - 1;
@@ -273,29 +271,17 @@ vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso, int
 }
 
 vec4 tf_ewa(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso) {
-  return tf_ewa(t, uv, duv_dx, duv_dy, max_aniso, TF_WRAP_REPEAT);
+  return tf_ewa(t, uv, duv_dx, duv_dy, max_aniso, TF_DEFAULT_WRAP);
 }
 
-// --------------------------------------------------------------------------------------------
-// Lavapipe-compatible mode: the EWA that Mesa's llvmpipe / lavapipe sampler runs for
-// maxAnisotropy > 1 (Mesa 22.3 .. 23.x, gallivm lp_bld_sample_soa.c lp_build_sample_aniso and
-// lp_bld_sample.c lp_build_pmin / lp_build_lod_selector), written independently to match it:
-//   - level: D = 0.5 * log2'(min(|J dx|^2, |J dy|^2)), the SHORTER DERIVATIVE VECTOR (not the
-//     ellipse's minor axis), log2' the piecewise-linear exponent + (mantissa - 1) (tf_fast_log2
-//     of texfilter/lod.glsl; it is exact at powers of two and never above log2, so the truncated
-//     level is that of the exact log2 for lod bias 0), truncated
-//     toward zero to an integer, clamped to the chain: one level, no blend, no eccentricity
-//     clamp (the max_aniso test in lp_build_pmin never fires);
-//   - the conic of the derivatives scaled by 2^-level, with the +1 term, in that level's texels;
-//   - the full bounding box [floor(u - sqrt(C)), ceil(u + sqrt(C))] x [floor(v - sqrt(A)),
-//     ceil(v + sqrt(A))], sample point (u, v) = uv * size0 * 2^-level - 0.5;
-//   - q = int(Q * 1023 / F) (truncated); texels with q <= 1023 weigh table[q] = exp(-2 q / 1023)
-//     (its 1024-entry table), others 0; nearest texels (each texel once), normalised;
-//   - no texel weighed (only for degenerate input): bilinear at that level instead.
-// lavapipe's magnification also runs this EWA (the +1 disc over nearest texels), unlike the
-// hardware-style bilinear of other drivers. The lod bias of a sampler is not modelled here.
-// --------------------------------------------------------------------------------------------
-
+/// Lavapipe-compatible mode: the EWA that Mesa's llvmpipe / lavapipe sampler runs for
+/// maxAnisotropy > 1 (Mesa 22.3 .. 23.x), written independently to match it: one level, from the
+/// shorter derivative vector with the piecewise-linear log2 (tf_fast_log2), truncated; no
+/// eccentricity clamp; the conic of the derivatives at that level with the +1 term; nearest
+/// texels of the bounding box weighed by its 1024-entry table exp(-2 q / 1023), q = int(1023 r^2);
+/// bilinear when no texel weighs anything. Visits at most TF_EWA_LAVAPIPE_MAX_TEXELS texels
+/// (lavapipe has no bound: a pathological footprint is where the two differ). docs/snippets.md
+/// has the derivation.
 vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap, out int texels,
                      out float lod) {
   texels = 0;
@@ -339,6 +325,8 @@ vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap, o
     float halfU = sqrt(F * h) * invA;
     int x0 = max(u0, int(floor(mid - halfU)) - 1);
     int x1 = min(u1, int(ceil(mid + halfU)) + 1);
+    // The cap is a hard one: the row ends where the visits would pass it
+    x1 = min(x1, x0 + (TF_EWA_LAVAPIPE_MAX_TEXELS - visited) - 1);
     int ty = tf_wrap(v, size.y, wrap);
     float bv = b * V;
     float cv = cc * V * V;
@@ -369,7 +357,7 @@ vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap) {
 }
 
 vec4 tf_ewa_lavapipe(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
-  return tf_ewa_lavapipe(t, uv, duv_dx, duv_dy, TF_WRAP_REPEAT);
+  return tf_ewa_lavapipe(t, uv, duv_dx, duv_dy, TF_DEFAULT_WRAP);
 }
 
-#endif
+#endif // TF_EWA_GLSL

@@ -1,57 +1,41 @@
-// texfilter/ewa_approx.glsl — approximate EWA: a few trilinear probes (textureLod, the fast
-// path) along the major axis of the footprint's ellipse, with Gaussian weights.
+// texfilter/ewa_approx.glsl: approximate EWA, trilinear probes along the ellipse's major axis.
+// SPDX-License-Identifier: MIT
 //
-// Instead of reading every texel in the ellipse (texfilter/ewa.glsl), place N isotropic
-// trilinear probes on the major axis, each covering a disc of the (clamped) minor axis's size,
-// and weigh them by a Gaussian of their distance from the centre along the axis. Cost: N
-// hardware trilinear lookups (8 texels each, 4 when magnifying).
+// Instead of reading every texel in the ellipse (texfilter/ewa.glsl), N isotropic trilinear
+// probes (textureLod, the fast path) on the major axis of the clamped footprint, each covering
+// a disc of the minor axis's size, weighed by a Gaussian of their distance from the centre.
+// Cost: N hardware trilinear lookups (N x 8 texels, N x 4 when magnifying).
 //
-// use:
-//   vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso);
-//   vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso,
-//                      out int texels, out float lod);   // texels read (N x 8 or N x 4), level
-//   t:         a texture whose sampler does trilinear filtering (LINEAR / LINEAR / mipmap LINEAR,
-//              no anisotropy); the sampler's address mode is the wrap mode
-//   duv_dx/dy: screen-space derivatives of uv;  max_aniso: the largest major/minor ratio (>= 1)
+// use: vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso
+//            [, out int texels, out float lod])                   // texels read, probes' level
 //
-// Options (#define before the #include):
-//   TF_EWA_APPROX_MAX_PROBES  cap on N                                          (default 8)
-//   TF_EWA_APPROX_ALPHA       Gaussian falloff along the axis, exp(-alpha s^2)  (default 2.0)
-//   TF_EWA_APPROX_SUBGROUP_LOOP  run the probe loop to the subgroup's largest N (needs
-//                             GL_KHR_shader_subgroup_arithmetic, enabled here when defined), so
-//                             the lookups stay in uniform control flow. Implementations that
-//                             sample per lane inside divergent loops gain: lavapipe 22.3 runs a
-//                             one-probe footprint 2.6x faster (72 -> 28 ms, plane 1280x720,
-//                             max_aniso 1); GPUs mostly do not need it. The reported texel count
-//                             stays the lane's own N x 8.                        (default off)
-//   (and those of texfilter/ewa.glsl, whose axis helpers this file uses: TF_EWA_RADIUS, the
-//   footprint's screen-space radius, scales the ellipse the probes are placed on)
+// t: a texture whose sampler filters trilinearly (LINEAR / LINEAR / mipmap LINEAR, no
+// anisotropy); its address mode is the wrap mode. max_aniso: the largest major / minor (>= 1).
 //
-// Formula: axes (major, minor) of the footprint's ellipse in texels (texfilter/ewa.glsl,
-// tf_ewa_axes: eigenvalues of J J^T), minor widened to major / max_aniso (eccentricity clamp);
-//   N = clamp(ceil(major / minor - 1e-3), 1, TF_EWA_APPROX_MAX_PROBES)   (one probe per
-//       minor-axis diameter along the major axis; the 1e-3 tolerance keeps a ratio that rounding
-//       left just above an integer, such as the clamp's major / (major / max_aniso), at that
-//       integer instead of one probe more, so ratios up to m + 1e-3 take m probes; no rounding to
-//       odd or even: the probes sit at the centres of N equal cells of the major axis, symmetric
-//       about uv for either parity)
-//   probe radius r = major / N  (= minor unless the cap on N binds, then larger: Feline)
-//   lod = log2(r)               (Feline: the level of the probes' isotropic footprint)
-//   probe k = 0 .. N-1 at s_k = (2k + 1 - N) / N along the major semi-axis, in [-1 + 1/N, 1 - 1/N]
-//   weight w_k = exp(-alpha s_k^2) (the EWA Gaussian restricted to the axis), normalised.
+// options (#define before the first texfilter #include):
+//   TF_EWA_APPROX_MAX_PROBES = 8       cap on N
+//   TF_EWA_APPROX_ALPHA = 2.0          Gaussian falloff along the axis: exp(-alpha s^2)
+//   TF_EWA_APPROX_SUBGROUP_LOOP (flag) run the probe loop to the subgroup's largest N, so the
+//        lookups stay in uniform control flow (faster where a divergent loop samples per lane,
+//        as on lavapipe); the shader must enable GL_KHR_shader_subgroup_arithmetic
+//   and those of texfilter/ewa.glsl: TF_EWA_RADIUS scales the ellipse the probes lie on.
 //
-// Papers: J. McCormack, R. Perry, K. Farkas, N. Jouppi, "Feline: Fast Elliptical Lines for
-// Anisotropic Texture Mapping" (SIGGRAPH 1999): probes along the major axis, N from the
-// eccentricity, level from major / N, Gaussian probe weights; P. Mavridis and G. Papaioannou,
-// "High Quality Elliptical Texture Filtering on GPU" (I3D 2011): the same on the GPU with
-// hardware trilinear probes, as an approximation of EWA (Heckbert 1989).
+// formula: axes (major, minor) from tf_ewa_footprint (texfilter/ewa.glsl), minor >= major /
+//   max_aniso; N = clamp(ceil(major / minor - 1e-3), 1, TF_EWA_APPROX_MAX_PROBES); probe radius
+//   r = major / N (larger than minor only when the cap binds); lod = log2(r); probe k at
+//   s_k = (2k + 1 - N) / N along the major semi-axis; weight exp(-alpha s_k^2), normalised.
+//
+// requires: GLSL 430, GLSL ES none (textureQueryLevels, through texfilter/ewa.glsl)
+// requires: TF_EWA_APPROX_SUBGROUP_LOOP: Vulkan 1.1, #extension GL_KHR_shader_subgroup_arithmetic
+//      (subgroupMax)
+//
+// cite: J. McCormack, R. Perry, K. Farkas, N. Jouppi, "Feline: Fast Elliptical Lines for
+//   Anisotropic Texture Mapping" (SIGGRAPH 1999); P. Mavridis and G. Papaioannou, "High Quality
+//   Elliptical Texture Filtering on GPU" (I3D 2011). More: docs/snippets.md.
 #ifndef TF_EWA_APPROX_GLSL
 #define TF_EWA_APPROX_GLSL
 
-#include "texfilter/ewa.glsl"
-#ifdef TF_EWA_APPROX_SUBGROUP_LOOP
-#extension GL_KHR_shader_subgroup_arithmetic : require
-#endif
+#include "texfilter/ewa.glsl" // tf_ewa_footprint, tf_finite_clamp
 
 #ifndef TF_EWA_APPROX_MAX_PROBES
 #define TF_EWA_APPROX_MAX_PROBES 8
@@ -59,20 +43,23 @@
 #ifndef TF_EWA_APPROX_ALPHA
 #define TF_EWA_APPROX_ALPHA 2.0
 #endif
+// A flag: defined (to anything) before the include is on. From here on it reads 1 or 0, so a
+// #define of it after this file fails as a macro redefinition instead of being ignored.
+#ifdef TF_EWA_APPROX_SUBGROUP_LOOP
+#undef TF_EWA_APPROX_SUBGROUP_LOOP
+#define TF_EWA_APPROX_SUBGROUP_LOOP 1
+#else
+#define TF_EWA_APPROX_SUBGROUP_LOOP 0
+#endif
 
+/// Approximate EWA of t at uv (see the header): N textureLod probes along the clamped
+/// ellipse's major axis. texels: N x 8 (N x 4 when magnifying); lod: the probes' level.
 vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_aniso,
                    out int texels, out float lod) {
   uv = tf_finite_clamp(uv, 16384.0); // texfilter/bilinear.glsl (through texfilter/ewa.glsl)
-  // Convert the derivatives to texels of level 0
+  // The ellipse's axes in texels of level 0, eccentricity clamped (as tf_ewa's)
   vec2 base = vec2(textureSize(t, 0));
-  vec2 jx = duv_dx * (base * float(TF_EWA_RADIUS)); // the footprint radius of texfilter/ewa.glsl
-  vec2 jy = duv_dy * (base * float(TF_EWA_RADIUS));
-  tf_ewa_sanitize(jx, jy);
-
-  // Compute EWA ellipse axes
-  vec4 axes = tf_ewa_axes(jx, jy);
-  // Clamp ellipse eccentricity
-  axes = tf_ewa_clamp(axes, max_aniso);
+  vec4 axes = tf_ewa_footprint(duv_dx, duv_dy, base, max_aniso);
   float major = axes.z;
   float minor = axes.w;
 
@@ -87,7 +74,7 @@ vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_ani
   vec2 axis = axes.xy * major / base; // major semi-axis vector in uv
   vec4 sum = vec4(0.0);
   float wsum = 0.0;
-#ifdef TF_EWA_APPROX_SUBGROUP_LOOP
+#if TF_EWA_APPROX_SUBGROUP_LOOP
   // A loop bound uniform over the subgroup: every lane stays active in the loop, so the texture
   // lookups run in uniform control flow; lanes past their own n add zero-weight probes at the
   // centre (s = 0): no fetch far outside the lane's own footprint, whose Inf in a float texture
@@ -112,4 +99,4 @@ vec4 tf_ewa_approx(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, float max_ani
   return tf_ewa_approx(t, uv, duv_dx, duv_dy, max_aniso, texels, lod);
 }
 
-#endif
+#endif // TF_EWA_APPROX_GLSL

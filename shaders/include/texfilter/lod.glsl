@@ -1,61 +1,46 @@
-// texfilter/lod.glsl — manual mip level selection: the level of detail D = log2 L from the
-// screen-space uv derivatives, as the lecture defines it and as the Vulkan spec bounds it.
+// texfilter/lod.glsl: manual mip level selection, the level of detail D = log2 L.
+// SPDX-License-Identifier: MIT
 //
-// use: float tf_lod(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)                  // D = log2 L (lecture)
-// use: float tf_lod_exact(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)            // tf_lod, exact log2
-// use: float tf_lod_max_component(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)    // spec's lower bound
-// use: float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso [, out float eta])
-// use: float tf_anisotropy(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)           // rho_max / rho_min
-// use: float tf_lod_lavapipe(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)         // lavapipe's log2
+// The lecture's D = log2 L from the screen-space uv derivatives, the Vulkan spec's bounds of it,
+// the anisotropic level, bias and clamp, and the derivative helpers of a fragment shader.
+//
+// use: float tf_lod(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)                 // D = log2 L
+// use: float tf_lod_exact(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)           // exact log2 always
+// use: float tf_lod_lavapipe(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)        // lavapipe's log2
+// use: float tf_lod_max_component(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)   // spec's lower bound
+// use: float tf_lod_aniso(vec2 duv_dx, vec2 duv_dy, vec2 tex_size, float max_aniso
+//            [, out float eta])                                // eta: probes, 1..max_aniso
+// use: float tf_anisotropy(vec2 duv_dx, vec2 duv_dy, vec2 tex_size)          // rho_max / rho_min
 // use: float tf_lod_bias_clamp(float lambda, float bias, float min_lod, float max_lod)
 // use: float tf_lod_quantize(float lambda, int fraction_bits)
-// use: float tf_fast_log2(float x)
-// use: void  tf_derivs_fine(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)         // fragment stage
-// use: void  tf_derivs_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)       // fragment stage
-// use: void  tf_derivs_quad_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)  // TF_ENABLE_QUAD_DERIVS
+// use: float tf_fast_log2(float x)                                           // x > 0, finite
+// use: void tf_derivs_fine(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)         // macro: dFdxFine
+// use: void tf_derivs_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)       // macro: dFdxCoarse
+// use: void tf_derivs_quad_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy)  // macro
 //
-// duv_dx, duv_dy are d(uv)/dx and d(uv)/dy in normalized uv per pixel (dFdx(uv), dFdy(uv));
-// tex_size is the level-0 size in texels (vec2(textureSize(t, 0))). All results are relative to
-// level 0.
+// duv_dx, duv_dy: d(uv)/dx and d(uv)/dy per pixel (dFdx(uv), or a mapping's own Jacobian in a
+// compute shader); tex_size: the level-0 size in texels. D is relative to level 0 and always
+// finite: NaN components count as 0, +-Inf clamp to TF_LOD_FOOTPRINT_MAX, a zero footprint
+// gives -32. The tf_derivs_* are macros, so that other stages (compute) can include this file.
 //
-// Formulas:
-//   Lecture (classic texture-mapping material): L = max(sqrt((du/dx)^2 + (dv/dx)^2),
-//     sqrt((du/dy)^2 + (dv/dy)^2)) with u, v in texels; D = log2 L. Computed as 0.5 * log2(L^2),
-//     so L = 4 gives D = 2 exactly.
-//   Vulkan spec, "Scale Factor Operation": rho_x, rho_y may be any f with
-//     max(|m_ux|, |m_vx|) <= f_x <= sqrt(2) * (|m_ux| + |m_vx|); tf_lod_max_component is the lower
-//     bound (rho = max of the four abs components), tf_lod the lecture's Euclidean length.
-//     Anisotropic: rho_max = max(rho_x, rho_y), rho_min = min(rho_x, rho_y),
-//     eta = min(rho_max / rho_min, max_aniso), lambda_base = log2(rho_max / eta), which is the same
-//     as log2(max(rho_min, rho_max / max_aniso)) (the form used here: no division by rho_min).
-//   Vulkan spec, "LOD Operation": lambda' = lambda_base + bias, lambda = clamp(lambda', min, max).
+// options (#define before the first texfilter #include):
+//   TF_LOD_RANGE_MIN = -32.0             lower clamp of every D returned
+//   TF_LOD_RANGE_MAX = 32.0              upper clamp of every D returned
+//   TF_LOD_FOOTPRINT_MAX = 4294967296.0  largest footprint component in texels
+//   TF_LAVAPIPE_LOD (flag)               tf_lod computes log2 as lavapipe does (tf_lod_lavapipe)
 //
-// Degenerate derivatives (horizon, degenerate triangles): a NaN footprint component is treated as
-// 0 (no footprint along it); +-Inf and huge components are clamped to +-TF_LOD_FOOTPRINT_MAX texels;
-// footprint lengths below TF_LOD_RHO_MIN = 2^-32 texels count as 2^-32 (L^2 below its square
-// TF_LOD_L2_MIN = 2^-64), so a zero footprint gives D = -32 before the range clamp: that is
-// TF_LOD_RANGE_MIN with the default range. So every function here returns a finite value, never
-// NaN or Inf. (This relies on isnan() surviving the driver's compiler; SPIR-V has no fast-math
-// unless asked for, so it does on conformant drivers.)
+// formula: L = max(|duv_dx * tex_size|, |duv_dy * tex_size|) in texels, D = 0.5 log2(L^2);
+//   tf_lod_max_component: rho = the largest |component|; anisotropic:
+//   D = log2(max(rho_min, rho_max / max_aniso)); tf_lod_bias_clamp: clamp(D + bias, min, max).
 //
-// Options (#define before the #include; each has a default):
-//   TF_LOD_RANGE_MIN, TF_LOD_RANGE_MAX  clamp of every D returned (default -32.0, 32.0; D never
-//                                       goes below -32, so a lower TF_LOD_RANGE_MIN changes nothing)
-//   TF_LOD_FOOTPRINT_MAX                largest footprint component in texels (default 2^32)
-//   TF_LAVAPIPE_LOD                     if defined, tf_lod() computes log2 as lavapipe does
-//                                       (tf_lod_lavapipe): the piecewise-linear log2 of Mesa's
-//                                       gallivm (lp_build_fast_log2: floor(log2 x) - 1 + mantissa,
-//                                       exact at powers of two, up to 0.043 LOD below the exact
-//                                       value at L = 2^k * sqrt(1/ln 2)), applied to L^2 and halved,
-//                                       as lp_build_lod_selector does by default (rho not
-//                                       approximated, brilinear off). Use it when a manual filter
-//                                       must match lavapipe's hardware-sampler twin pixel for pixel.
-//   TF_NO_DERIVATIVES                   if defined, the tf_derivs_* helpers are left out (they use
-//                                       dFdx, which only fragment shaders have)
-//   TF_ENABLE_QUAD_DERIVS               if defined, tf_derivs_quad_coarse is compiled; it enables
-//                                       GL_KHR_shader_subgroup_quad itself (glslang accepts the
-//                                       #extension there) and needs a SPIR-V 1.3 target
-//                                       (--target-env vulkan1.1 or later).
+// requires: GLSL 330, GLSL ES 300 (floatBitsToInt)
+// requires: tf_derivs_fine, tf_derivs_coarse, tf_derivs_quad_coarse: fragment stage, GLSL 450,
+//      GLSL ES none (dFdxFine)
+// requires: tf_derivs_quad_coarse: Vulkan 1.1, #extension GL_KHR_shader_subgroup_quad
+//      (subgroupQuadBroadcast)
+//
+// cite: Vulkan spec, "Scale Factor Operation" and "LOD Operation"; Mesa gallivm
+//   lp_build_fast_log2 and lp_build_lod_selector (tf_lod_lavapipe). More: docs/snippets.md.
 #ifndef TF_LOD_GLSL
 #define TF_LOD_GLSL
 
@@ -67,6 +52,14 @@
 #endif
 #ifndef TF_LOD_FOOTPRINT_MAX
 #define TF_LOD_FOOTPRINT_MAX 4294967296.0
+#endif
+// A flag: defined (to anything) before the include is on. From here on it reads 1 or 0, so a
+// #define of it after this file fails as a macro redefinition instead of being ignored.
+#ifdef TF_LAVAPIPE_LOD
+#undef TF_LAVAPIPE_LOD
+#define TF_LAVAPIPE_LOD 1
+#else
+#define TF_LAVAPIPE_LOD 0
 #endif
 
 // Floors of what is fed to log2 (log2(0) is undefined in GLSL), one D floor of -32 for every
@@ -114,7 +107,7 @@ float tf_lod_lavapipe(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
 /// The level of detail D = log2 L, L = max(|duv_dx * tex_size|, |duv_dy * tex_size|) in texels.
 /// With TF_LAVAPIPE_LOD defined, uses lavapipe's log2 (tf_lod_lavapipe).
 float tf_lod(vec2 duv_dx, vec2 duv_dy, vec2 tex_size) {
-#ifdef TF_LAVAPIPE_LOD
+#if TF_LAVAPIPE_LOD
   return tf_lod_lavapipe(duv_dx, duv_dy, tex_size);
 #else
   return tf_lod_exact(duv_dx, duv_dy, tex_size);
@@ -185,33 +178,13 @@ float tf_lod_quantize(float lambda, int fraction_bits) {
   return base + floor((lambda - base) * scale) / scale;
 }
 
-#ifndef TF_NO_DERIVATIVES
-/// Fine derivatives: per row / column of the 2x2 quad (dFdxFine / dFdyFine). Call in uniform
-/// control flow of a fragment shader.
-void tf_derivs_fine(vec2 uv, out vec2 duv_dx, out vec2 duv_dy) {
-  duv_dx = dFdxFine(uv);
-  duv_dy = dFdyFine(uv);
-}
-
-/// Coarse derivatives as the implementation defines them (dFdxCoarse / dFdyCoarse: one per quad,
-/// which pixel's is implementation-dependent). Call in uniform control flow of a fragment shader.
-void tf_derivs_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy) {
-  duv_dx = dFdxCoarse(uv);
-  duv_dy = dFdyCoarse(uv);
-}
-
-#ifdef TF_ENABLE_QUAD_DERIVS
-#extension GL_KHR_shader_subgroup_quad : require
-/// Quad-coarse derivatives: the 2x2 quad's top-left pixel's fine derivatives (top-right minus
-/// top-left, bottom-left minus top-left) broadcast to the whole quad with subgroupQuadBroadcast.
-/// This is what lavapipe's sampler uses for implicit LOD, so a manual LOD that must match it takes
-/// these. Call in uniform control flow of a fragment shader.
-void tf_derivs_quad_coarse(vec2 uv, out vec2 duv_dx, out vec2 duv_dy) {
-  tf_derivs_fine(uv, duv_dx, duv_dy);
-  duv_dx = subgroupQuadBroadcast(duv_dx, 0);
-  duv_dy = subgroupQuadBroadcast(duv_dy, 0);
-}
-#endif
-#endif
+/// Derivatives of uv in a fragment shader, per pixel (fine: dFdxFine / dFdyFine), per quad as the
+/// implementation defines it (coarse: dFdxCoarse / dFdyCoarse), or the 2x2 quad's top-left
+/// pixel's fine derivatives broadcast to the quad (quad-coarse: what lavapipe's sampler uses for
+/// its implicit LOD; needs GL_KHR_shader_subgroup_quad). Call in uniform control flow. Macros, not
+/// functions: a stage without derivatives can include this file, and only a call there fails.
+#define tf_derivs_fine(uv, duv_dx, duv_dy) ((duv_dx) = dFdxFine(uv), (duv_dy) = dFdyFine(uv))
+#define tf_derivs_coarse(uv, duv_dx, duv_dy) ((duv_dx) = dFdxCoarse(uv), (duv_dy) = dFdyCoarse(uv))
+#define tf_derivs_quad_coarse(uv, duv_dx, duv_dy) (tf_derivs_fine(uv, duv_dx, duv_dy), (duv_dx) = subgroupQuadBroadcast(duv_dx, 0), (duv_dy) = subgroupQuadBroadcast(duv_dy, 0))
 
 #endif // TF_LOD_GLSL

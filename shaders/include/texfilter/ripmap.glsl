@@ -1,56 +1,36 @@
-// texfilter/ripmap.glsl — ripmap sampling by hand: separate x and y levels for axis-aligned
-// anisotropy, quadrilinear blending, read with texelFetch from the classic ripmap atlas.
+// texfilter/ripmap.glsl: ripmap sampling by hand, separate x and y levels, quadrilinear.
+// SPDX-License-Identifier: MIT
 //
-// A ripmap stores every level (i, j) of size max(1, w >> i) x max(1, h >> j): the image
-// downsampled i times along x and j times along y (4x the memory of the base image, against the
-// mip chain's 4/3). A footprint that is long along u and short along v picks a coarse x level
-// and a fine y level, so it does not overblur along v as an isotropic mip level would. It only
-// helps axis-aligned anisotropy: a diagonal footprint falls back to the blur of its bounding box.
+// A ripmap stores every level (i, j) of size max(1, w >> i) x max(1, h >> j): a footprint long
+// along u and short along v takes a coarse x level and a fine y level, so it does not overblur
+// along v. Axis-aligned anisotropy only (4x the base image's memory); read with texelFetch from
+// the classic atlas, level (i, j) at x = sum over i' < i of max(1, w >> i') (likewise y).
 //
-// use:
-//   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size);
-//   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap);
-//   vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap,
-//                  out int texels, out vec2 level);   // texels weighed (4..16), the (x, y) level used
-//   vec2  tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size);   // the (x, y) level, clamped
-//   ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij);                  // atlas origin of level (i, j)
-//   atlas:     the ripmap atlas (level 0 of a sampler2D; the sampler's filter does not matter;
-//              sRGB bytes in a UNORM format need TF_RIPMAP_SRGB_BYTES, below)
-//   uv:        normalized texture coordinates of the base image
-//   duv_dx/dy: screen-space derivatives of uv (dFdx(uv), dFdy(uv))
-//   base_size: size of level (0, 0) in texels (the image's size, not the atlas's)
-//   wrap:      TF_WRAP_REPEAT (default), TF_WRAP_CLAMP or TF_WRAP_MIRROR (texfilter/bilinear.glsl)
+// use: vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size
+//            [, int wrap [, out int texels, out vec2 level]])     // texels weighed, (x, y) level
+// use: vec2 tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size)      // the (x, y) level
+// use: ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij)               // atlas origin of (i, j)
 //
-// Atlas layout (the classic one): level (i, j) sits at
-//   x = sum over i' < i of max(1, w >> i'),   y = sum over j' < j of max(1, h >> j'),
-// computed here from base_size, in closed form: for i <= floor(log2 w) every term is w >> i', and
-//   sum_{i' < i} (w >> i') = 2 (w - (w >> i)) - bitCount(w) + bitCount(w >> i)
-// (from sum_{k >= 0} floor(w / 2^k) = 2w - popcount(w)). The atlas is
-// (2w - bitCount(w)) x (2h - bitCount(h)) texels; x levels i = 0 .. floor(log2 w), likewise y.
+// atlas: level 0 of a sampler2D holding the atlas, (2w - bitCount(w)) x (2h - bitCount(h))
+// texels; base_size: (w, h), the image's size; wrap: TF_WRAP_* (texfilter/bilinear.glsl),
+// default TF_DEFAULT_WRAP. Degenerate derivatives give level 0 or the last: a finite colour.
 //
-// Formula:
-//   extent along u: e_u = max(|du/dx|, |du/dy|) * w,  x level = clamp(log2 e_u, 0, last_x)
-//   extent along v: e_v = max(|dv/dx|, |dv/dy|) * h,  y level = clamp(log2 e_v, 0, last_y)
-//   result = sum over i in {floor(lx), floor(lx)+1}, j in {floor(ly), floor(ly)+1} of
-//            wx(i) wy(j) bilinear_ij(uv),  wx = (1 - fract(lx), fract(lx)), wy likewise.
-//   bilinear_ij wraps its four texel indices in the level's own size, then adds the level's atlas
-//   origin, so a level never bleeds into its neighbours in the atlas. All 16 texels are fetched
-//   (uniform control flow); the reported count is of those with non-zero weight: 4 when
-//   magnifying or on exact levels, 8 when one axis is exact, 16 in general.
-// Degenerate derivatives (0, NaN, Inf) give level 0 or the last level: always a finite colour.
+// options (#define before the first texfilter #include):
+//   TF_RIPMAP_SRGB_BYTES = false    a bool expression (a specialization constant works): true
+//        when the atlas holds sRGB-encoded bytes in a UNORM format; each texel is then decoded
+//        with tf_srgb_to_linear (texfilter/srgb.glsl) before the blend
 //
-// Options (#define before the #include):
-//   TF_RIPMAP_SRGB_BYTES  a bool expression (default false; a specialization constant works): when
-//                         true, the atlas holds sRGB-encoded bytes read through a UNORM format, and
-//                         every texel is decoded with tf_srgb_to_linear (texfilter/srgb.glsl)
-//                         before the blend. Same memory as an sRGB atlas; on lavapipe about 1.3x
-//                         faster than the driver's sRGB texelFetch (see srgb.glsl). Leave it
-//                         false for an sRGB-format atlas (the sampler decodes) or linear data.
+// formula: x level lx = clamp(log2(max(|du/dx|, |du/dy|) * w), 0, floor(log2 w)), y level
+//   likewise from v and h; result = sum over i in {floor(lx), +1}, j in {floor(ly), +1} of
+//   wx(i) wy(j) bilinear_ij(uv), wx = (1 - fract(lx), fract(lx)); each bilinear_ij wraps in its
+//   level's own size, so no level bleeds into its neighbours. Atlas origin along x of level i:
+//   2 (w - (w >> i)) - bitCount(w) + bitCount(w >> i).
 //
-// Paper: L. Williams, "Pyramidal Parametrics" (SIGGRAPH 1983) for the mip pyramid and its
-// trilinear blend, applied per axis; the ripmap's limits (4x memory, axis-aligned footprints only)
-// are discussed with the other anisotropic schemes in McCormack et al., "Feline: Fast Elliptical
-// Lines for Anisotropic Texture Mapping" (SIGGRAPH 1999).
+// requires: GLSL 400, GLSL ES 310 (bitCount, findMSB)
+//
+// cite: L. Williams, "Pyramidal Parametrics" (SIGGRAPH 1983), per axis; J. McCormack et al.,
+//   "Feline: Fast Elliptical Lines for Anisotropic Texture Mapping" (SIGGRAPH 1999) on its
+//   limits. More: docs/snippets.md.
 #ifndef TF_RIPMAP_GLSL
 #define TF_RIPMAP_GLSL
 
@@ -61,20 +41,20 @@
 #define TF_RIPMAP_SRGB_BYTES false
 #endif
 
-// Atlas origin along one axis of level i of a base size n (i in [0, floor(log2 n)], see the
-// header): the sum of max(1, n >> i') over i' < i.
+/// Atlas origin along one axis of level i of a base size n (i in [0, floor(log2 n)], see the
+/// header): the sum of max(1, n >> i') over i' < i.
 int tf_ripmap_origin(int n, int i) {
   return 2 * (n - (n >> i)) - bitCount(n) + bitCount(n >> i);
 }
 
-// Atlas origin of level (i, j); i and j must lie in [0, floor(log2 size)] (see the header).
+/// Atlas origin of level (i, j); i and j must lie in [0, floor(log2 size)] (see the header).
 ivec2 tf_ripmap_offset(ivec2 base_size, ivec2 ij) {
   ivec2 n = max(base_size, ivec2(1));
   return ivec2(tf_ripmap_origin(n.x, ij.x), tf_ripmap_origin(n.y, ij.y));
 }
 
-// The (x, y) ripmap level of a footprint: log2 of its texel extent along u and along v, clamped
-// to [0, last level] per axis. NaN / Inf / 0 derivatives give a finite level.
+/// The (x, y) ripmap level of a footprint: log2 of its texel extent along u and along v, clamped
+/// to [0, last level] per axis. NaN / Inf / 0 derivatives give a finite level.
 vec2 tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size) {
   ivec2 n = max(base_size, ivec2(1));
   vec2 last = vec2(findMSB(n));
@@ -87,9 +67,9 @@ vec2 tf_ripmap_level(vec2 duv_dx, vec2 duv_dy, ivec2 base_size) {
   return min(level, last);
 }
 
-// One axis of a level's bilinear footprint: the two wrapped atlas coordinates along that axis
-// (the level's own size, plus the level's atlas origin) in xy and the lerp fraction in z.
-// n: the base size along the axis, i: the level, c: uv along the axis (in [0, 1) for repeat).
+/// One axis of a level's bilinear footprint: the two wrapped atlas coordinates along that axis
+/// (the level's own size, plus the level's atlas origin) in xy and the lerp fraction in z.
+/// n: the base size along the axis, i: the level, c: uv along the axis (in [0, 1) for repeat).
 vec3 tf_ripmap_axis(float c, int n, int i, int wrap) {
   int size = max(n >> i, 1);
   int origin = tf_ripmap_origin(n, i);
@@ -104,13 +84,13 @@ vec3 tf_ripmap_axis(float c, int n, int i, int wrap) {
   return vec3(vec2(pair + origin), st - fl);
 }
 
-// One atlas texel in linear space (decoded here when the atlas holds sRGB bytes).
+/// One atlas texel in linear space (decoded here when the atlas holds sRGB bytes).
 vec4 tf_ripmap_texel(sampler2D atlas, ivec2 p) {
   vec4 c = texelFetch(atlas, p, 0);
   return TF_RIPMAP_SRGB_BYTES ? tf_srgb_to_linear(c) : c;
 }
 
-// Bilinear filtering of one level from its two axes (tf_ripmap_axis): 4 texelFetch.
+/// Bilinear filtering of one level from its two axes (tf_ripmap_axis): 4 texelFetch.
 vec4 tf_ripmap_fetch(sampler2D atlas, vec3 ax, vec3 ay) {
   ivec2 x = ivec2(ax.xy), y = ivec2(ay.xy);
   vec4 t00 = tf_ripmap_texel(atlas, ivec2(x.x, y.x));
@@ -120,6 +100,9 @@ vec4 tf_ripmap_fetch(sampler2D atlas, vec3 ax, vec3 ay) {
   return mix(mix(t00, t10, ax.z), mix(t01, t11, ax.z), ay.z);
 }
 
+/// Ripmap sampling of the atlas at uv (see the header): quadrilinear over the four levels around
+/// the footprint's (x, y) level. texels: those of non-zero weight (all 16 are fetched); level:
+/// the (x, y) level.
 vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size, int wrap,
                out int texels, out vec2 level) {
   ivec2 n = max(base_size, ivec2(1));
@@ -153,7 +136,7 @@ vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_si
 }
 
 vec4 tf_ripmap(sampler2D atlas, vec2 uv, vec2 duv_dx, vec2 duv_dy, ivec2 base_size) {
-  return tf_ripmap(atlas, uv, duv_dx, duv_dy, base_size, TF_WRAP_REPEAT);
+  return tf_ripmap(atlas, uv, duv_dx, duv_dy, base_size, TF_DEFAULT_WRAP);
 }
 
-#endif
+#endif // TF_RIPMAP_GLSL

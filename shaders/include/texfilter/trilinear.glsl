@@ -1,10 +1,10 @@
-// texfilter/trilinear.glsl — minification with mipmaps by hand: manual LOD D (texfilter/lod.glsl),
-// then mip-nearest (bilinear on the rounded level) or trilinear (bilinear on the two neighbouring
-// levels, blended by the fraction of D). Two paths:
-//   exact (texelFetch, wrap handled here: no sampler state involved, works on any sampler2D);
-//   fast  (textureLod through the sampler bound to t: what a texture atlas or virtual texture
-//          needs when the hardware's implicit LOD is wrong for it). The sampler must have LINEAR
-//          min/mag filters; tf_trilinear_lod also needs mipmapMode LINEAR.
+// texfilter/trilinear.glsl: mip-nearest and trilinear minification by hand, with a manual D.
+// SPDX-License-Identifier: MIT
+//
+// D from texfilter/lod.glsl, then bilinear on the rounded level (mip-nearest) or on the two
+// levels around D blended by its fraction (trilinear). Two paths: exact (texelFetch, wrap in the
+// shader, any sampler) and fast (textureLod / textureGrad through t's sampler, which must be
+// LINEAR / LINEAR, mipmap LINEAR for tf_trilinear_lod: texture atlases, virtual textures).
 //
 // use: vec4 tf_mip_nearest(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy [, int wrap])
 // use: vec4 tf_mip_nearest_lambda(sampler2D t, vec2 uv, float lambda [, int wrap])
@@ -13,38 +13,29 @@
 // use: vec4 tf_trilinear_lod(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy)    // 1 textureLod
 // use: vec4 tf_trilinear_lod_lambda(sampler2D t, vec2 uv, float lambda)
 // use: vec4 tf_trilinear_lod2(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy)   // 2 textureLod
-// use: vec4 tf_trilinear_grad_lambda(sampler2D t, vec2 uv, float lambda)         // 1 textureGrad
 // use: vec4 tf_trilinear_lod2_lambda(sampler2D t, vec2 uv, float lambda)
-// use: int  tf_mip_level_nearest(float lambda, int level_count)
+// use: vec4 tf_trilinear_grad_lambda(sampler2D t, vec2 uv, float lambda)         // 1 textureGrad
+// use: int tf_mip_level_nearest(float lambda, int level_count)
 //
-// duv_dx, duv_dy: uv derivatives per pixel (dFdx(uv), or tf_derivs_* of texfilter/lod.glsl).
-// lambda: a level of detail relative to level 0 (tf_lod(...) plus any bias: tf_lod_bias_clamp).
-// wrap: TF_WRAP_* of texfilter/bilinear.glsl (default TF_DEFAULT_WRAP).
+// duv_dx, duv_dy: uv derivatives per pixel; lambda: a D relative to level 0 (tf_lod plus any
+// bias: tf_lod_bias_clamp); wrap: TF_WRAP_* (texfilter/bilinear.glsl), default TF_DEFAULT_WRAP.
 //
-// Formulas (Vulkan spec, "LOD Operation" and "Texel Filtering"; the lecture's mipmapping):
-//   D = log2 L (tf_lod), q = textureQueryLevels(t) - 1.
-//   magnification, D <= 0: bilinear on level 0.
-//   mip-nearest: level d = ceil(D + 0.5) - 1 for D > 0.5 (the spec's nearest-level rounding,
-//     round half down), 0 otherwise, clamped to q; bilinear on level d.
-//   trilinear: d0 = floor(D), f = fract(D); d0 >= q: bilinear on q; otherwise
-//     lerp(bilinear(d0), bilinear(d0 + 1), f).
-//   trilinear-lod: textureLod(t, uv, D): the sampler blends the two levels itself (with its own
-//     mip-fraction precision: at least mipmapPrecisionBits, 4 on lavapipe's advertised limits).
-//   trilinear-grad: textureGrad(t, uv, (2^D / w, 0), (0, 2^D / h)): the manual D handed to the
-//     sampler as an axis-aligned isotropic footprint of 2^D texels. For such a footprint every
-//     rho the spec allows (from the largest component up to sqrt(2) times their sum, "Scale
-//     Factor Operation") is 2^D, so any conformant sampler selects LOD D (within its log2
-//     precision). Some implementations run explicit gradients faster than a per-pixel explicit
-//     LOD (lavapipe: see the README's benchmark), others slower: measure on yours.
-//   trilinear-lod2: lerp(textureLod(t, uv, d0), textureLod(t, uv, d0 + 1), f): two taps at integer
-//     levels, so the blend weight is the exact fraction f whatever the sampler's precision.
+// options (#define before the first texfilter #include):
+//   TF_MIP_FRACTION_BITS = 0    > 0: the exact path's blend fraction truncated to this many bits
+//        (tf_lod_quantize), as a sampler does: 8 is lavapipe's UNORM8 path, 4 Vulkan's minimum
+//   and those of texfilter/lod.glsl and texfilter/bilinear.glsl, which this file includes.
 //
-// Options (#define before the #include):
-//   TF_MIP_FRACTION_BITS  if > 0, the trilinear blend fraction f of the exact path is truncated to
-//                         this many bits (tf_lod_quantize), to emulate a sampler: 8 matches
-//                         lavapipe's 8-bit UNORM (AoS) path, 4 Vulkan's minimum
-//                         mipmapPrecisionBits. Default 0: exact.
-//   and those of texfilter/lod.glsl (TF_LAVAPIPE_LOD ...) and texfilter/bilinear.glsl.
+// formula: q = levels - 1; D <= 0: bilinear on level 0. mip-nearest: level ceil(D + 0.5) - 1
+//   for D > 0.5, else 0 (the spec's rounding), clamped to q. trilinear: d0 = floor(D),
+//   lerp(bilinear(d0), bilinear(d0 + 1), fract(D)), bilinear(q) past the last level.
+//   lod2: the same blend of two textureLod taps at integer levels (exact fraction); grad:
+//   textureGrad with an isotropic axis-aligned footprint of 2^D texels, which every rho the spec
+//   allows maps to D.
+//
+// requires: GLSL 430, GLSL ES none (textureQueryLevels)
+//
+// cite: Vulkan spec, "LOD Operation", "Scale Factor Operation", "Texel Filtering";
+//   L. Williams, "Pyramidal Parametrics" (SIGGRAPH 1983). More: docs/snippets.md.
 #ifndef TF_TRILINEAR_GLSL
 #define TF_TRILINEAR_GLSL
 
