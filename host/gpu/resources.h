@@ -26,6 +26,9 @@ void createImage(Image& image, const Device& device, uint32_t width, uint32_t he
                  VkFormat format, VkImageUsageFlags usage);
 void destroyImage(Image& image, const Device& device);
 
+/// A primary command buffer from the device's pool (free it with vkFreeCommandBuffers).
+VkCommandBuffer allocateCommandBuffer(const Device& device);
+
 /// Records into a fresh command buffer, submits it and waits.
 VkCommandBuffer beginOneTimeCommands(const Device& device);
 void endOneTimeCommands(const Device& device, VkCommandBuffer commands);
@@ -38,6 +41,11 @@ void transitionImage(VkCommandBuffer commands, VkImage image, VkImageLayout from
 /// visible to `dstAccess` of the commands after it at `dstStage`.
 void memoryBarrier(VkCommandBuffer commands, VkPipelineStageFlags srcStage, VkAccessFlags srcAccess,
                    VkPipelineStageFlags dstStage, VkAccessFlags dstAccess);
+
+/// Copies `extent` texels of a colour image's level 0 from `origin` (the image in
+/// TRANSFER_SRC_OPTIMAL) into `buffer` at `offset`, tightly packed.
+void copyImageToBuffer(VkCommandBuffer commands, VkImage image, VkBuffer buffer, VkDeviceSize offset, VkOffset2D origin,
+                       VkExtent2D extent);
 
 /// Makes copies into host-visible buffers readable by the host once the submit has finished.
 void hostReadBarrier(VkCommandBuffer commands);
