@@ -7,6 +7,7 @@ compile tests of the `requires:` lines). Standard library only.
 
     // texfilter/<file>: <summary>
     // SPDX-License-Identifier: MIT
+    // Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
     //
     // <what it is for>
     //
@@ -30,6 +31,9 @@ import re
 
 SNIPPET_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "shaders", "include", "texfilter")
 SPDX = "// SPDX-License-Identifier: MIT"
+# The licence line names the file with the full text (LICENSE at the root, installed as
+# share/doc/texfilter/LICENSE by the snippets component), so a copied snippet says where it is.
+COPYRIGHT = "// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file."
 
 # GLSL #version steps, oldest first (desktop and ES).
 GLSL_VERSIONS = [110, 120, 130, 140, 150, 330, 400, 410, 420, 430, 440, 450, 460]
@@ -224,6 +228,8 @@ def parse(path):
         s.summary = m.group(1).rstrip(".")
     if len(lines) < 2 or lines[1] != SPDX:
         s.error(2, f"the second line must be '{SPDX}'")
+    if len(lines) < 3 or lines[2] != COPYRIGHT:
+        s.error(3, f"the third line must be '{COPYRIGHT}'")
 
     # Join continuation lines (// followed by 5 or more spaces) onto the entry above them.
     entries = []  # (line number, text)

@@ -26,7 +26,9 @@ requirements
     (one version lower, in a compute shader, at Vulkan 1.0, without the #extension line).
 option-order
   - every option (a `TF_* = default` or `TF_* (flag)` line): defined before the #include it
-    compiles; defined after it, the compile fails with a macro redefinition naming the option.
+    compiles; defined after it, the compile fails with a macro redefinition naming the option;
+    and so it does after the #include of every other snippet that includes its file (directly
+    or not: TF_LAVAPIPE_LOD after texfilter/ewa.glsl, which includes texfilter/lod.glsl).
 default-wrap
   - every overload without a wrap argument (a `use:` line whose optional part starts with
     `int wrap`) follows TF_DEFAULT_WRAP: the same SPIR-V as the call with that wrap mode.
@@ -182,7 +184,7 @@ def special_subjects(s):
     return {subject for r in s.requirements for subject in r.subjects}
 
 
-def requirements(s, run):
+def requirements(s, run, snippets):
     base = s.base
     plain_uses = [u for u in s.uses if u.name not in special_subjects(s)]
     stem = s.file[:-5]
@@ -256,7 +258,20 @@ def subject_requirements(s, subject, run):
                    shader("320 es", "frag", s.file, uses, defines=defines, extensions=r.extensions), "frag", "gl")
 
 
-def option_order(s, run):
+def included_files(s, by_file):
+    """The snippets s includes, directly or through another snippet (file names)."""
+    with open(s.path, encoding="utf-8") as fh:
+        direct = re.findall(r'^#include "texfilter/([A-Za-z0-9_]+\.glsl)"', fh.read(), re.M)
+    found = set()
+    for f in direct:
+        if f in by_file and f not in found:
+            found |= {f} | included_files(by_file[f], by_file)
+    return found
+
+
+def option_order(s, run, snippets):
+    by_file = {x.file: x for x in snippets}
+    includers = [x for x in snippets if s.file in included_files(x, by_file)]
     for o in s.options:
         value = "" if o.flag else f"({o.default})"
         r = s.requirement_of(o.name)
@@ -271,6 +286,12 @@ def option_order(s, run):
         run.expect(f"{s.file}: {o.name} defined after the #include", False, name + "_after",
                    shader(v, "frag", s.file, uses, after=[define], extensions=extensions), "frag", "vulkan", vulkan,
                    output_must=["Macro redefined", o.name])
+        for x in includers:  # the option's file came in through x: too late as well
+            x_uses = [u for u in x.uses if u.name not in special_subjects(x)]
+            run.expect(f"{o.name} defined after texfilter/{x.file} (which includes {s.file})", False,
+                       f"{name}_after_{x.file[:-5]}",
+                       shader(max(v, x.base.glsl), "frag", x.file, x_uses, after=[define], extensions=extensions),
+                       "frag", "vulkan", vulkan, output_must=["Macro redefined", o.name])
 
 
 def varying_literal(type_):
@@ -280,7 +301,7 @@ def varying_literal(type_):
             "vec4": "gl_FragCoord"}.get(type_) or literal(type_)
 
 
-def default_wrap(s, run):
+def default_wrap(s, run, snippets):
     """Every overload without a wrap argument (a `use:` line whose optional level starts with
     `int wrap`) uses TF_DEFAULT_WRAP: with TF_DEFAULT_WRAP defined to TF_WRAP_MIRROR, the short
     call compiles (glslc -O, ids canonicalized by spirv-remap) to the same SPIR-V as the call
@@ -350,7 +371,7 @@ def main(argv):
     run = Runner(args)
     check = {"requirements": requirements, "option-order": option_order, "default-wrap": default_wrap}[args.mode]
     for s in snippets:
-        check(s, run)
+        check(s, run, snippets)
     print(f"{len(snippets)} snippets: {', '.join(s.file for s in snippets)}")
     return run.finish()
 

@@ -1,5 +1,6 @@
 // texfilter/barycentric.glsl: barycentric coordinates, perspective-correct interpolation.
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // What the rasterizer does for a plain `in` varying, done by hand: for vertex pulling,
 // visibility buffers, ray hits or a custom rasterizer.

@@ -1,5 +1,6 @@
 // texfilter/bilinear.glsl: nearest and bilinear reconstruction of one mip level by hand.
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // texelFetch on one level, with the wrap modes applied in the shader (no sampler state), and
 // the wrap and uv helpers the footprint filters (trilinear, ripmap, ewa) share.

@@ -1,5 +1,6 @@
 // texfilter/ewa.glsl: elliptical weighted average (EWA) filtering by hand, with texelFetch.
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // A pixel's footprint in texture space is an ellipse, the image of its circle under the
 // Jacobian J = [duv_dx duv_dy]. tf_ewa averages the texels inside it with Gaussian weights, on

@@ -1,5 +1,6 @@
 // texfilter/ewa_approx.glsl: approximate EWA, trilinear probes along the ellipse's major axis.
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // Instead of reading every texel in the ellipse (texfilter/ewa.glsl), N isotropic trilinear
 // probes (textureLod, the fast path) on the major axis of the clamped footprint, each covering

@@ -1,5 +1,6 @@
 // texfilter/lod.glsl: manual mip level selection, the level of detail D = log2 L.
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // The lecture's D = log2 L from the screen-space uv derivatives, the Vulkan spec's bounds of it,
 // the anisotropic level, bias and clamp, and the derivative helpers of a fragment shader.

@@ -1,5 +1,6 @@
 // texfilter/ripmap.glsl: ripmap sampling by hand, separate x and y levels, quadrilinear.
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // A ripmap stores every level (i, j) of size max(1, w >> i) x max(1, h >> j): a footprint long
 // along u and short along v takes a coarse x level and a fine y level, so it does not overblur

@@ -1,5 +1,6 @@
 // texfilter/srgb.glsl: sRGB-encoded values to linear in the shader (the sRGB EOTF).
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // For texels read through a UNORM format (or view) that holds sRGB-encoded bytes, so a manual
 // filter blends in linear space as the sampler of an sRGB format would (the spec decodes before

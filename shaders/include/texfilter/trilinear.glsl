@@ -1,5 +1,6 @@
 // texfilter/trilinear.glsl: mip-nearest and trilinear minification by hand, with a manual D.
 // SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
 // D from texfilter/lod.glsl, then bilinear on the rounded level (mip-nearest) or on the two
 // levels around D blended by its fraction (trilinear). Two paths: exact (texelFetch, wrap in the
