@@ -1,5 +1,6 @@
-# check_snippets.cmake — cmake -P script: the snippet rules that a regex can check, for every
-# SNIPPET_DIR/*.glsl (the header template itself: tools/snippet-index.py --check):
+# check_snippets.cmake — cmake -P script: the snippet rules of docs/snippets.md ("Writing a
+# snippet") that a regex can check, for every SNIPPET_DIR/*.glsl (the header template itself:
+# tools/snippet-index.py --check):
 #   - a `use:` line in a comment (the signature users copy);
 #   - no #version (the user's shader has it);
 #   - no #extension: GLSL wants extension directives before the first declaration, which a file
