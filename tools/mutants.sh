@@ -48,7 +48,7 @@ compile() {
   local label=$1 patch=$2 src="$tmp/src-$1" spv="$tmp/spv-$1"
   mkdir -p "$src" "$spv"
   cp -r shaders "$src/"
-  if [[ -n $patch ]]; then patch -s -p1 -d "$src" <"$patch"; fi
+  if [[ -n $patch ]]; then patch -s -p1 --fuzz=0 -d "$src" <"$patch"; fi
   for shader in "$src"/shaders/*.vert "$src"/shaders/*.frag; do
     glslc --target-env=vulkan1.2 -O -Werror -I "$src/shaders" -I "$src/shaders/include" \
       -o "$spv/$(basename "$shader").spv" "$shader"
