@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests: no Vulkan device needed (label "unit").
 add_executable(texfilter_unit_tests
   unit/test_scene.cpp
+  unit/test_camera_path.cpp
   unit/test_textures.cpp
   unit/test_reference.cpp
   unit/test_reference_ewa.cpp

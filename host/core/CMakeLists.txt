@@ -2,6 +2,7 @@
 # contact sheets, the CPU references of the filters). Depends on no other layer.
 add_library(texfilter_core STATIC
   scene.cpp
+  camera_path.cpp
   toml_read.cpp
   geometry.cpp
   textures.cpp

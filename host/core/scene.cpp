@@ -2,6 +2,7 @@
 // (core/toml_read.h); the triangles and the camera matrix are core/geometry.cpp's.
 #include "core/scene.h"
 
+#include "core/camera_path.h"
 #include "core/toml_read.h"
 
 #include <filesystem>
@@ -46,10 +47,8 @@ bool parseCamera(ParseContext& ctx, const toml::table& t, CameraDesc& cam) {
   const toml::node* up = t.get("up");
   if (up && !readVec3(ctx, *up, "[camera] up", cam.up))
     return false;
-  // up must have a component across the view direction, or lookAt has no defined roll.
-  glm::vec3 dir = glm::normalize(cam.target - cam.eye);
-  float upLength = glm::length(cam.up);
-  if (!(upLength > 0.0f) || glm::length(glm::cross(dir, cam.up / upLength)) < 1e-4f) {
+  // eye != target was checked above, so what remains wrong can only be up.
+  if (!cameraViewProblem(cam).empty()) {
     int line = up ? lineOf(*up, tableLine) : tableLine;
     return fail(ctx, line, "[camera] up: must be non-zero and not parallel to the view direction (target - eye)");
   }
@@ -243,7 +242,7 @@ bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& m
 }
 
 bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
-  if (!checkKeys(ctx, doc, "", {"name", "description", "output", "camera", "texture", "render", "mesh"}))
+  if (!checkKeys(ctx, doc, "", {"name", "description", "output", "camera", "texture", "render", "mesh", "path"}))
     return false;
   const toml::node* name = doc.get("name");
   if (!name)
@@ -255,15 +254,18 @@ bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
   if (auto n = doc.get("description"); n && !readString(ctx, *n, "description", scene.description))
     return false;
 
-  const toml::table *output, *camera, *texture, *render;
+  const toml::table *output, *camera, *texture, *render, *path;
   if (!getTable(ctx, doc, "output", output) || !getTable(ctx, doc, "camera", camera) ||
-      !getTable(ctx, doc, "texture", texture) || !getTable(ctx, doc, "render", render))
+      !getTable(ctx, doc, "texture", texture) || !getTable(ctx, doc, "render", render) ||
+      !getTable(ctx, doc, "path", path))
     return false;
   if (output && !parseOutput(ctx, *output, scene))
     return false;
   if (!camera)
     return fail(ctx, 1, "missing required table [camera]");
   if (!parseCamera(ctx, *camera, scene.camera))
+    return false;
+  if (path && !parsePath(ctx, *path, scene))
     return false;
   if (!texture)
     return fail(ctx, 1, "missing required table [texture]");

@@ -51,6 +51,34 @@ struct MeshDesc {
   int segments = 64;
 };
 
+enum class PathKind { None, Dolly, Orbit, Keyframes };
+
+/// One point of a keyframes path.
+struct PathKey {
+  glm::vec3 eye = {0.0f, 0.0f, 0.0f};
+  glm::vec3 target = {0.0f, 0.0f, -1.0f};
+};
+
+/// [path]: how the camera moves over a sequence (`texfilter sequence`). Frame 0 is always [camera]'s
+/// eye and target (so render and compare show frame 0), the last frame the path's end, and the
+/// frames between are evenly spaced along it: constant speed, no easing. Everything else of
+/// [camera] (up, projection, fov, near, far) stays as it is.
+///   dolly      eye and target both move by `move` (world units) from the first frame to the last
+///   orbit      the eye turns by `degrees` about the line through target along `axis` (default
+///              [camera] up; right-handed: counter-clockwise seen from the axis' tip); target stays
+///   keyframes  [camera] then each [[path.key]] (eye, target) in turn, linearly; each segment gets
+///              frames in proportion to its length in (eye, target) space,
+///              sqrt(|eye1 - eye0|^2 + |target1 - target0|^2), so the speed is constant
+/// Without [path] (kind None) the camera stands still and `sequence` needs --frames.
+struct CameraPath {
+  PathKind kind = PathKind::None;
+  int frames = 0;                      // [path] frames: >= 2 (0 without a path)
+  glm::vec3 move = {0.0f, 0.0f, 0.0f}; // dolly
+  float degrees = 0.0f;                // orbit: total angle over the path
+  glm::vec3 axis = {0.0f, 1.0f, 0.0f}; // orbit: unit axis through target
+  std::vector<PathKey> keys;           // keyframes: the points after [camera]'s
+};
+
 struct Scene {
   std::string path;            // the file it was read from
   std::string name;
@@ -61,6 +89,7 @@ struct Scene {
   TextureDesc texture;
   std::vector<MeshDesc> meshes;
   bool affineUv = false;       // [render] affine_uv: interpolate uv in screen space (the classic error)
+  CameraPath cameraPath;       // [path]: the camera's motion over a sequence (optional)
 };
 
 struct Vertex {
@@ -80,6 +109,18 @@ bool parseScene(Scene& scene, const std::string& text, const std::string& source
 /// Appends the triangles of one mesh (counter-clockwise seen from where it is meant to be seen;
 /// the harness draws without culling) to a flat triangle list: 3 vertices per triangle.
 void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh);
+
+/// The camera at `frame` of `frames` evenly spaced frames along the scene's path (frame 0: [camera];
+/// frame frames-1: the path's end). Without a path, or with frames < 2, [camera] itself.
+CameraDesc cameraAtFrame(const Scene& scene, int frame, int frames);
+
+/// Whether lookAt is defined for the camera: eye != target and up not parallel to the view
+/// direction (then the roll is undefined). Returns "" when it is, or what is wrong.
+std::string cameraViewProblem(const CameraDesc& camera);
+
+/// Checks the camera at every one of `frames` frames of the scene's path (cameraViewProblem); returns
+/// "" or "at frame N of M: <problem>".
+std::string pathProblem(const Scene& scene, int frames);
 
 /// World -> clip matrix for the camera at the given aspect ratio (Vulkan clip space: y down, z in [0,1]).
 glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect);
