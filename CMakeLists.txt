@@ -79,6 +79,7 @@ add_subdirectory(host/commands)
 
 install(TARGETS texfilter RUNTIME DESTINATION bin)
 install(FILES ${TEXFILTER_SPIRV} DESTINATION share/texfilter/shaders)
+install(PROGRAMS tools/plot.py DESTINATION share/texfilter) # the plots `texfilter sequence` draws
 install(DIRECTORY shaders/include/texfilter DESTINATION include)
 include(cmake/package.cmake)
 

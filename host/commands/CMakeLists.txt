@@ -4,8 +4,13 @@ add_library(texfilter_commands STATIC
   cli.cpp
   compare.cpp
   bench.cpp
+  staging.cpp
+  plots.cpp
+  sequence.cpp
 )
 target_link_libraries(texfilter_commands PUBLIC texfilter_gpu)
+# The plotting script in the source tree: plots.cpp's fallback when it is not installed beside the binary.
+target_compile_definitions(texfilter_commands PRIVATE TEXFILTER_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot.py")
 
 add_executable(texfilter main.cpp)
 set_target_properties(texfilter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

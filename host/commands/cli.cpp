@@ -3,7 +3,9 @@
 
 #include "shared.h"
 
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 
 bool parseDerivMode(int& mode, const std::string& text, std::string& error) {
   if (text == "fine") { mode = tf::kDerivsFine; return true; }
@@ -63,4 +65,20 @@ int closeDevice(Device& device, int exitCode) {
     return exitCode == kExitOk ? kExitFailure : exitCode;
   }
   return exitCode;
+}
+
+bool writeJsonFile(const std::string& path, const nlohmann::json& document, std::string& error) {
+  std::ofstream file(path);
+  file << document.dump(2) << "\n";
+  file.close();
+  if (!file) error = path + ": cannot write";
+  return bool(file);
+}
+
+nlohmann::json finiteOrNull(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

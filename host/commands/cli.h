@@ -6,6 +6,9 @@
 #include "gpu/render.h"
 #include "core/scene.h"
 
+#include <nlohmann/json.hpp>
+
+#include <chrono>
 #include <string>
 
 /// Options shared by the commands that render.
@@ -36,3 +39,12 @@ bool parseDerivMode(int& mode, const std::string& text, std::string& error);
 
 /// True when path ends in .png or .exr (what writeImage can write).
 bool hasImageExtension(const std::string& path);
+
+/// Writes the JSON document, indented by 2, to path. False with an error naming the path.
+bool writeJsonFile(const std::string& path, const nlohmann::json& document, std::string& error);
+
+/// A number for a JSON report: JSON has no NaN or infinity, so those become null.
+nlohmann::json finiteOrNull(double value);
+
+/// Wall-clock seconds since start (progress lines).
+double secondsSince(std::chrono::steady_clock::time_point start);

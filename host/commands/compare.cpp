@@ -1,5 +1,5 @@
 // compare.cpp — `texfilter compare`. Renders everything first, then writes every output into a
-// staging folder beside DIR and moves the files in at the end: a failure leaves nothing half-written.
+// staging folder inside DIR (commands/staging.h) and moves the files in at the end: a failure leaves nothing half-written.
 #include "commands/compare.h"
 
 #include "gpu/filters.h"
@@ -7,24 +7,17 @@
 #include "core/metrics.h"
 #include "shared.h"
 #include "core/sheet.h"
+#include "commands/staging.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <unistd.h>
 
-namespace fs = std::filesystem;
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-static double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 static constexpr int kSheetColumns = 4;    // image, heat map, image, heat map
 static constexpr int kSheetTileWidth = 320;
@@ -49,24 +42,7 @@ static double meanTexels(const ImageF& stats) {
 
 static json metricsJson(const ImageMetrics& m) {
   // JSON has no infinity: identical images get "psnr": null.
-  json psnr = std::isfinite(m.psnr) ? json(m.psnr) : json(nullptr);
-  return {{"rmse", m.rmse}, {"psnr", psnr}, {"max", m.max}, {"p99", m.p99}, {"non_finite", m.nonFinite}};
-}
-
-static bool prepareOutDir(const std::string& dir, std::string& staging, std::string& error) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    error = "--out " + dir + ": cannot create the folder (" + ec.message() + ")";
-    return false;
-  }
-  staging = (fs::path(dir) / (".staging-" + std::to_string(getpid()))).string();
-  fs::create_directories(staging, ec);
-  if (ec) {
-    error = "--out " + dir + ": folder is not writable (" + ec.message() + ")";
-    return false;
-  }
-  return true;
+  return {{"rmse", m.rmse}, {"psnr", finiteOrNull(m.psnr)}, {"max", m.max}, {"p99", m.p99}, {"non_finite", m.nonFinite}};
 }
 
 static bool renderOne(Renderer& renderer, const FilterInfo& filter, const RenderSettings& base, int frames,
@@ -167,28 +143,6 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
           {"filters", filters}};
 }
 
-/// Moves the staged files into DIR (replacing older ones) and removes the staging folder.
-static bool publish(const std::string& staging, const std::string& dir, std::string& error) {
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(staging)) {
-    fs::rename(entry.path(), fs::path(dir) / entry.path().filename(), ec);
-    if (ec) {
-      error = "cannot move " + entry.path().string() + " into " + dir + ": " + ec.message();
-      return false;
-    }
-  }
-  fs::remove_all(staging, ec);
-  return true;
-}
-
-static bool writeReport(const std::string& path, const json& report, std::string& error) {
-  std::ofstream file(path);
-  file << report.dump(2) << "\n";
-  file.close();
-  if (!file) error = path + ": cannot write";
-  return bool(file);
-}
-
 /// Renders the filters (and any twin not in the list, for vs_twin) and fills the metrics.
 static bool renderAll(Renderer& renderer, const CompareCommand& c, const std::vector<const FilterInfo*>& filters,
                       const RenderOutput& reference, std::vector<FilterResult>& results, Clock::time_point start,
@@ -231,24 +185,20 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
   Scene scene;
   if (!loadSceneForCommand(scene, c.common)) return kExitBadInput;
-  std::string staging;
-  if (!prepareOutDir(c.outDir, staging, error)) {
+  Staging staging;
+  if (!beginStaging(staging, c.outDir, error)) {
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     return kExitBadInput;
   }
-  auto discardStaging = [&] {
-    std::error_code ec;
-    fs::remove_all(staging, ec);
-  };
   auto fail = [&](int code) {
-    discardStaging();
+    discardStaging(staging);
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     return code;
   };
 
   Device device;
   if (!openDevice(device, deviceName)) { // openDevice has said why
-    discardStaging();
+    discardStaging(staging);
     return kExitNoDevice;
   }
   Renderer renderer;
@@ -267,8 +217,8 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   if (code == kExitOk) {
     double wall = secondsSince(start);
     json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
-    if (!writeOutputs(staging, reference, results, error) || !writeReport(staging + "/report.json", report, error) ||
-        !publish(staging, c.outDir, error))
+    if (!writeOutputs(staging.folder, reference, results, error) ||
+        !writeJsonFile(staging.folder + "/report.json", report, error) || !publishStaging(staging, error))
       code = fail(kExitFailure);
     else if (!c.quiet)
       std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",

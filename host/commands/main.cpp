@@ -1,8 +1,9 @@
-// main.cpp — the command line (DESIGN.md "The command line"): filters, info, render, compare,
-// bench, view. Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
+// main.cpp — the command line: filters, info, render, compare, sequence, bench, view.
+// Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
 #include "commands/bench.h"
 #include "commands/cli.h"
 #include "commands/compare.h"
+#include "commands/sequence.h"
 #include "gpu/filters.h"
 #include "core/image_io.h"
 #include "shared.h"
@@ -125,6 +126,18 @@ int main(int argc, char** argv) {
   compareCmd->add_option("--frames", compare.frames, "timed frames per filter (median; default 5)")->check(CLI::Range(1, 32));
   compareCmd->add_flag("--quiet", compare.quiet, "no progress lines");
 
+  SequenceCommand sequence;
+  CLI::App* sequenceCmd = app.add_subcommand("sequence", "render every frame of the scene's camera path with filters and the truth: "
+                                                         "per-frame error, flicker, GIFs, strip, plots, report");
+  addCommonOptions(sequenceCmd, sequence.common);
+  sequenceCmd->add_option("--out", sequence.outDir, "output folder")->required();
+  sequenceCmd->add_option("--filters", sequence.filters,
+                          "comma-separated filter names, or all (default hw-nearest,hw-trilinear,hw-aniso16,trilinear,ewa)");
+  sequenceCmd->add_option("--frames", sequence.frames, "frames along the path (default: the scene's [path] frames)")
+      ->check(CLI::Range(2, 100000));
+  sequenceCmd->add_flag("--keep-frames", sequence.keepFrames, "also write DIR/<filter>/NNNN.exr (linear) for every frame");
+  sequenceCmd->add_flag("--quiet", sequence.quiet, "no progress lines");
+
   BenchCommand bench;
   CLI::App* benchCmd = app.add_subcommand("bench", "draw times of filters against their hardware twins, same run");
   addCommonOptions(benchCmd, bench.common);
@@ -159,6 +172,7 @@ int main(int argc, char** argv) {
     return runRender(render, deviceName);
   }
   if (*compareCmd) return runCompare(compare, deviceName);
+  if (*sequenceCmd) return runSequence(sequence, deviceName);
   if (*benchCmd) return runBench(bench, deviceName);
   if (*viewCmd) return runView(view, deviceName);
   return kExitBadInput;

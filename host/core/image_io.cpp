@@ -23,7 +23,28 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
+// "<dir>/.<name>.tmp<pid><ext>": beside the target (so the rename stays in one file system), keeping
+// the extension OpenImageIO picks the format from.
+std::filesystem::path temporaryPath(const std::filesystem::path& target) {
+  return target.parent_path() /
+         ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + target.extension().string());
+}
+
 } // namespace
+
+std::vector<uint8_t> srgbBytes(const ImageF& image, int channels) {
+  assert(channels == 3 || channels == 4);
+  std::vector<uint8_t> bytes(image.pixels.size() * size_t(channels));
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    const glm::vec4& p = image.pixels[i];
+    uint8_t* out = &bytes[i * size_t(channels)];
+    out[0] = quantize8(linearToSrgb(p.r));
+    out[1] = quantize8(linearToSrgb(p.g));
+    out[2] = quantize8(linearToSrgb(p.b));
+    if (channels == 4) out[3] = quantize8(p.a);
+  }
+  return bytes;
+}
 
 bool writeImage(const ImageF& image, const std::string& path, std::string& error) {
   const std::string ext = lowerExtension(path);
@@ -39,10 +60,8 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
     return false;
   }
 
-  // Temporary name in the same folder, keeping the extension OpenImageIO picks the format from.
   const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.parent_path() /
-      ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + target.extension().string());
+  const std::filesystem::path tmp = temporaryPath(target);
   auto fail = [&](const std::string& message) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
@@ -53,20 +72,12 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp.string());
   if (!out) return fail("cannot create an image writer: " + OIIO::geterror());
 
-  const size_t count = size_t(image.width) * image.height;
   OIIO::ImageSpec spec(image.width, image.height, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
   spec.alpha_channel = 3;
   bool ok = false;
   if (png) {
     // Encode linear -> sRGB ourselves (RGB), alpha stays linear.
-    std::vector<uint8_t> bytes(count * 4);
-    for (size_t i = 0; i < count; ++i) {
-      const glm::vec4& p = image.pixels[i];
-      bytes[i * 4 + 0] = quantize8(linearToSrgb(p.r));
-      bytes[i * 4 + 1] = quantize8(linearToSrgb(p.g));
-      bytes[i * 4 + 2] = quantize8(linearToSrgb(p.b));
-      bytes[i * 4 + 3] = quantize8(p.a);
-    }
+    std::vector<uint8_t> bytes = srgbBytes(image, 4);
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("oiio:UnassociatedAlpha", 1); // our bytes are straight alpha: write them as is
     if (!out->open(tmp.string(), spec)) return fail("cannot open for writing: " + out->geterror());
@@ -134,4 +145,73 @@ OIIO::ImageBuf imageBufView(const ImageF& image) {
   static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
   OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
   return OIIO::ImageBuf(spec, const_cast<glm::vec4*>(image.pixels.data()));
+}
+
+bool beginGif(GifWriter& gif, const std::string& path, int width, int height, int framesPerSecond, std::string& error) {
+  abandonGif(gif);
+  if (lowerExtension(path) != ".gif" || width <= 0 || height <= 0 || framesPerSecond <= 0) {
+    error = path + ": a GIF needs a .gif name, a non-empty size and frames per second > 0";
+    return false;
+  }
+  gif.path = path;
+  gif.temporary = temporaryPath(path).string();
+  gif.width = width;
+  gif.height = height;
+  gif.framesPerSecond = framesPerSecond;
+  gif.frames = 0;
+  gif.out = OIIO::ImageOutput::create(gif.temporary);
+  if (!gif.out || !gif.out->supports("multiimage") || !gif.out->supports("appendsubimage")) {
+    gif.out.reset();
+    error = path + ": this OpenImageIO cannot write animated GIFs (" + OIIO::geterror() + ")";
+    return false;
+  }
+  return true;
+}
+
+bool addGifFrame(GifWriter& gif, const ImageF& frame, std::string& error) {
+  if (!gif.out || frame.width != gif.width || frame.height != gif.height) {
+    error = gif.path + ": frame " + std::to_string(gif.frames) + " is " + std::to_string(frame.width) + "x" +
+            std::to_string(frame.height) + ", the GIF " + std::to_string(gif.width) + "x" + std::to_string(gif.height);
+    return false;
+  }
+  OIIO::ImageSpec spec(gif.width, gif.height, 3, OIIO::TypeDesc::UINT8);
+  const int fps[2] = {gif.framesPerSecond, 1};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  const auto mode = gif.frames == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage;
+  std::vector<uint8_t> bytes = srgbBytes(frame, 3);
+  if (!gif.out->open(gif.temporary, spec, mode) || !gif.out->write_image(OIIO::TypeDesc::UINT8, bytes.data())) {
+    error = gif.path + ": cannot write frame " + std::to_string(gif.frames) + ": " + gif.out->geterror();
+    return false;
+  }
+  gif.frames++;
+  return true;
+}
+
+bool finishGif(GifWriter& gif, std::string& error) {
+  if (!gif.out || gif.frames == 0) {
+    error = gif.path + ": no frames written";
+    abandonGif(gif);
+    return false;
+  }
+  bool closed = gif.out->close();
+  std::string message = closed ? "" : gif.out->geterror();
+  gif.out.reset();
+  std::error_code ec;
+  if (closed) std::filesystem::rename(gif.temporary, gif.path, ec);
+  if (!closed || ec) {
+    error = gif.path + ": " + (closed ? "cannot rename " + gif.temporary + " into place: " + ec.message() : "close failed: " + message);
+    abandonGif(gif);
+    return false;
+  }
+  gif.temporary.clear();
+  return true;
+}
+
+void abandonGif(GifWriter& gif) {
+  if (gif.out) gif.out->close();
+  gif.out.reset();
+  std::error_code ec;
+  if (!gif.temporary.empty()) std::filesystem::remove(gif.temporary, ec);
+  gif.temporary.clear();
 }

@@ -4,8 +4,12 @@
 #include "core/textures.h"
 
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
 
+#include <cstdint>
+#include <memory>
 #include <string>
+#include <vector>
 
 /// Writes a linear-float RGBA image; the format follows the extension (case-insensitive):
 ///   .png  8-bit RGBA, RGB encoded linear -> sRGB (IEC 61966-2-1 curve, round to nearest),
@@ -26,3 +30,33 @@ bool readImage(ImageF& image, const std::string& path, std::string& error);
 /// An OpenImageIO view of an ImageF's pixels (4 float channels), without a copy: valid while the
 /// image lives and is not resized.
 OIIO::ImageBuf imageBufView(const ImageF& image);
+
+/// The image as 8-bit sRGB bytes, `channels` (3: RGB, 4: RGBA) per pixel: RGB encoded linear ->
+/// sRGB (IEC 61966-2-1, round to nearest, clamped, NaN -> 0), alpha stored linearly. What PNG
+/// and GIF files hold.
+std::vector<uint8_t> srgbBytes(const ImageF& image, int channels);
+
+/// An animated GIF written one frame at a time, so a sequence never holds its frames in memory.
+/// OpenImageIO writes each frame as a subimage (ImageOutput::AppendSubimage; its GIF writer quantizes
+/// each frame to its own 256-colour palette): RGB as srgbBytes, no transparency, looping forever.
+/// GIF stores the delay in hundredths of a second, so framesPerSecond should divide 100 (10, 20,
+/// 25, 50). Written under a temporary name in the same folder and renamed by finishGif; abandonGif
+/// removes it, so a failure never leaves a half-written file.
+struct GifWriter {
+  std::unique_ptr<OIIO::ImageOutput> out;
+  std::string path, temporary;
+  int width = 0, height = 0, framesPerSecond = 10;
+  int frames = 0; // frames written
+};
+
+/// Prepares `path` (ending in .gif) for frames of width x height.
+bool beginGif(GifWriter& gif, const std::string& path, int width, int height, int framesPerSecond, std::string& error);
+
+/// Appends a frame of the size given to beginGif.
+bool addGifFrame(GifWriter& gif, const ImageF& frame, std::string& error);
+
+/// Closes the file and renames it into place (at least one frame must have been added).
+bool finishGif(GifWriter& gif, std::string& error);
+
+/// Closes and removes the temporary file, if any.
+void abandonGif(GifWriter& gif);

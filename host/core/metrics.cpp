@@ -126,3 +126,52 @@ double median(std::vector<double> values) {
   size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
+
+float luminance709(const glm::vec4& c) {
+  return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
+
+static void luminanceOf(const ImageF& image, std::vector<float>& out) {
+  out.resize(image.pixels.size());
+  for (size_t i = 0; i < image.pixels.size(); ++i) out[i] = luminance709(image.pixels[i]);
+}
+
+std::optional<FlickerFrame> addFlickerFrame(FlickerMeter& m, const ImageF& image, const ImageF& truth) {
+  assert(image.width == truth.width && image.height == truth.height);
+  assert(m.frames == 0 || (image.width == m.width && image.height == m.height));
+  std::vector<float> y, r;
+  luminanceOf(image, y);
+  luminanceOf(truth, r);
+  std::optional<FlickerFrame> frame;
+  if (m.frames > 0) {
+    double flicker = 0.0, change = 0.0;
+    for (size_t i = 0; i < y.size(); ++i) {
+      double dI = double(y[i]) - double(m.previousImage[i]), dR = double(r[i]) - double(m.previousTruth[i]);
+      flicker += std::fabs(dI - dR);
+      change += std::fabs(dI);
+    }
+    double n = double(std::max<size_t>(y.size(), 1));
+    frame = FlickerFrame{flicker / n, change / n};
+    m.flickerSum += frame->flicker;
+    m.changeSum += frame->change;
+  }
+  m.width = image.width;
+  m.height = image.height;
+  m.previousImage = std::move(y);
+  m.previousTruth = std::move(r);
+  m.frames++;
+  return frame;
+}
+
+std::optional<FlickerFrame> flickerTotals(const FlickerMeter& m) {
+  if (m.frames < 2) return std::nullopt;
+  double differences = double(m.frames - 1); // every frame has the same pixel count: equal weights
+  return FlickerFrame{m.flickerSum / differences, m.changeSum / differences};
+}
+
+std::optional<FlickerFrame> sequenceFlicker(const std::vector<ImageF>& images, const std::vector<ImageF>& truth) {
+  assert(images.size() == truth.size());
+  FlickerMeter meter;
+  for (size_t t = 0; t < images.size(); ++t) addFlickerFrame(meter, images[t], truth[t]);
+  return flickerTotals(meter);
+}

@@ -5,6 +5,7 @@
 #include "core/textures.h"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 /// The fixed scale of every error heat map: a per-pixel max-channel absolute error of 0 maps to
@@ -72,6 +73,47 @@ ImageF errorHeatMap(const ImageF& a, const ImageF& b, float scaleMax = kHeatMapS
 /// The difference image written when an image-diff test fails: RGB = kAbsDiffScale * |a - b|
 /// (linear, not clamped: clamping happens when written as PNG), alpha 1.
 ImageF absDiffImage(const ImageF& a, const ImageF& b);
+
+/// Relative luminance of a linear RGB colour with Rec. 709 primaries (sRGB's), alpha ignored:
+/// Y = 0.2126 R + 0.7152 G + 0.0722 B, the Y row of the linear RGB -> CIE XYZ matrix of
+/// IEC 61966-2-1 (sRGB) and ITU-R BT.709-6 item 3.2's luminance weights.
+float luminance709(const glm::vec4& linearRgb);
+
+/// Flicker: the frame-to-frame change of a sequence that its truth does not have. For frames
+/// t = 0..T-1 of a filter's images I_t and the truth's R_t,
+///   flicker = mean over t >= 1 and pixels p of |(Y(I_t,p) - Y(I_t-1,p)) - (Y(R_t,p) - Y(R_t-1,p))|
+/// on linear Rec. 709 luminance Y (luminance709), in linear units (like RMSE). A still sequence has
+/// flicker 0, and so has an error that stays put (I_t = R_t + e for a fixed e): RMSE measures the
+/// error, flicker how it changes. A filter that shimmers where the truth moves smoothly scores
+/// high; one frozen while the truth moves scores the truth's own change. Each frame's term is
+/// also kept apart (`change`: mean |Y(I_t) - Y(I_t-1)|, the sequence's own motion; for the truth
+/// this is how much the picture moves at all, 0 for a still camera).
+/// The meter keeps only the previous frame's luminance of the image and of the truth, so a
+/// sequence of any length costs two luminance images of memory.
+struct FlickerMeter {
+  int width = 0, height = 0;
+  std::vector<float> previousImage, previousTruth; // Y of frame t-1
+  int frames = 0;                                  // frames added
+  double flickerSum = 0.0, changeSum = 0.0;        // sums over t >= 1 of each frame's mean
+};
+
+/// One frame's terms (t >= 1): mean over pixels of |dI - dR| and of |dI|.
+struct FlickerFrame {
+  double flicker = 0.0;
+  double change = 0.0;
+};
+
+/// Adds the next frame; image and truth have the size of every earlier frame (asserted). Returns
+/// the frame's terms, or nothing for frame 0 (no previous frame). A non-finite pixel makes the
+/// terms (and the totals) NaN or inf.
+std::optional<FlickerFrame> addFlickerFrame(FlickerMeter& meter, const ImageF& image, const ImageF& truth);
+
+/// The means over frames t >= 1 of the frame terms added so far; nothing before two frames.
+std::optional<FlickerFrame> flickerTotals(const FlickerMeter& meter);
+
+/// The flicker of whole sequences (same length, same sizes): flickerTotals after adding every
+/// frame.
+std::optional<FlickerFrame> sequenceFlicker(const std::vector<ImageF>& images, const std::vector<ImageF>& truth);
 
 /// The median of a non-empty list (the mean of the two middle values for an even count).
 double median(std::vector<double> values);

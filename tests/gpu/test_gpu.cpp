@@ -11,6 +11,7 @@
 #include "core/scene.h"
 #include "shared.h"
 #include "testkit.h"
+#include "cli_run.h"
 #include "core/textures.h"
 
 #include <gtest/gtest.h>
@@ -21,7 +22,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
@@ -401,29 +401,7 @@ TEST_F(Gpu, TrilinearWithinSpecBounds) {
 // The command line's exit codes and error messages (runs the texfilter executable).
 namespace {
 
-struct Command {
-  int code = -1;
-  std::string output; // stdout + stderr
-};
-
-Command runCli(const std::string& args) {
-  std::string log = outPath("cli-output.txt");
-  std::string cmd = std::string("'") + TEXFILTER_EXE + "' " + args + " > '" + log + "' 2>&1";
-  int status = std::system(cmd.c_str());
-  Command c;
-  c.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  c.output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return c;
-}
-
-bool folderHasFiles(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return false;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator(); ++it)
-    if (it->is_regular_file()) return true;
-  return false;
-}
+Command runCli(const std::string& args) { return runTexfilter(args, outPath("cli-output.txt")); }
 
 } // namespace
 

@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <limits>
 #include <string>
 
@@ -334,6 +336,62 @@ TEST(ImageIo, ReadMissingFails) {
 }
 
 // ---------------------------------------------------------------------------------------------
+TEST(ImageIo, AnimatedGifFramesAndDelay) {
+  // Three solid frames (a palette holds each colour exactly) and a two-colour one: OpenImageIO
+  // writes one subimage per frame, with the frame rate as FramesPerSecond (delay 1/10 s).
+  const std::filesystem::path dir = testTempDir("texfilter-gif");
+  const std::string path = (dir / "anim.gif").string();
+  GifWriter gif;
+  std::string error;
+  ASSERT_TRUE(beginGif(gif, path, 8, 4, 10, error)) << error;
+  const glm::vec4 colours[3] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+  for (const glm::vec4& c : colours) ASSERT_TRUE(addGifFrame(gif, makeImage(8, 4, c), error)) << error;
+  ImageF halves = makeImage(8, 4, glm::vec4(0, 0, 0, 1));
+  for (int y = 0; y < 4; ++y)
+    for (int x = 4; x < 8; ++x) halves.at(x, y) = glm::vec4(1.0f);
+  ASSERT_TRUE(addGifFrame(gif, halves, error)) << error;
+  EXPECT_FALSE(std::filesystem::exists(path)) << "only the temporary exists until finishGif";
+  ASSERT_TRUE(finishGif(gif, error)) << error;
+  EXPECT_EQ(fileCount(dir), 1u) << "the temporary was renamed";
+
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in) << OIIO::geterror();
+  int subimages = 0;
+  for (; in->seek_subimage(subimages, 0); ++subimages) {
+    const OIIO::ImageSpec& spec = in->spec();
+    EXPECT_EQ(spec.width, 8);
+    EXPECT_EQ(spec.height, 4);
+    const OIIO::ParamValue* fps = spec.find_attribute("FramesPerSecond", OIIO::TypeRational);
+    ASSERT_NE(fps, nullptr);
+    EXPECT_EQ(fps->get<int>(0) / fps->get<int>(1), 10);
+    std::vector<uint8_t> px(size_t(8) * 4 * spec.nchannels);
+    ASSERT_TRUE(in->read_image(subimages, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, px.data()));
+    auto rgb = [&](int x, int y) {
+      const uint8_t* p = &px[(size_t(y) * 8 + x) * spec.nchannels];
+      return glm::ivec3(p[0], p[1], p[2]);
+    };
+    if (subimages < 3) {
+      EXPECT_EQ(rgb(5, 2), glm::ivec3(glm::vec3(colours[subimages]) * 255.0f)) << "frame " << subimages;
+    } else {
+      EXPECT_EQ(rgb(1, 1), glm::ivec3(0, 0, 0));
+      EXPECT_EQ(rgb(6, 1), glm::ivec3(255, 255, 255));
+    }
+  }
+  EXPECT_EQ(subimages, 4);
+  in->close();
+
+  // A frame of the wrong size is an error; abandoning leaves nothing behind.
+  const std::string other = (dir / "bad.gif").string();
+  ASSERT_TRUE(beginGif(gif, other, 8, 4, 10, error)) << error;
+  ASSERT_TRUE(addGifFrame(gif, makeImage(8, 4, glm::vec4(1.0f)), error)) << error;
+  EXPECT_FALSE(addGifFrame(gif, makeImage(4, 4, glm::vec4(1.0f)), error));
+  EXPECT_NE(error.find("bad.gif"), std::string::npos) << error;
+  abandonGif(gif);
+  EXPECT_EQ(fileCount(dir), 1u);
+  EXPECT_FALSE(beginGif(gif, (dir / "x.png").string(), 8, 4, 10, error));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sheet, SizeAndLabels) {
   const ImageF ref = makeImage(160, 90, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f));
   const ImageF other = pattern(160, 90);
