@@ -33,8 +33,18 @@ oiiotool "$work/rotated/ripmap.png" "$work/rotated/ewa.png" "$work/rotated/ripma
 python3 tools/results-table.py "$work/rotated/report.json" > "$work/rotated/table.md"
 python3 tools/mdblock.py README.md rotated < "$work/rotated/table.md"
 
+# Motion (docs/sequence.md): plane-dolly's 32 frames, the strip (README), the flicker bars and the
+# results tables of plane-dolly and tunnel-fly.
+motion=hw-nearest,hw-trilinear,hw-aniso16,trilinear,ewa
+$tf sequence --scene scenes/plane-dolly.toml --out "$work/plane-dolly" --filters $motion --spp 8 --quiet
+oiiotool "$work/plane-dolly/strip.png" --fit 800x0 -o docs/plane-dolly-strip.png
+cp "$work/plane-dolly/flicker.png" docs/plane-dolly-flicker.png
+python3 tools/results-table.py "$work/plane-dolly/report.json" | python3 tools/mdblock.py docs/sequence.md plane-dolly
+$tf sequence --scene scenes/tunnel-fly.toml --out "$work/tunnel-fly" --filters $motion --spp 8 --quiet
+python3 tools/results-table.py "$work/tunnel-fly/report.json" | python3 tools/mdblock.py docs/sequence.md tunnel-fly
+
 if [[ "${1:-}" != "--no-bench" ]]; then
   $tf bench --scene scenes/plane.toml --aniso-sweep > "$work/bench.md"
   python3 tools/mdblock.py README.md bench < "$work/bench.md"
 fi
-echo "make-docs: updated docs/*.png and README.md's generated blocks; look at them before committing" >&2
+echo "make-docs: updated docs/*.png and the generated blocks of README.md and docs/sequence.md; look at them before committing" >&2

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
-"""Print the results table of a `texfilter compare` report.json as Markdown.
+"""Print the results table of a `texfilter compare` or `texfilter sequence` report.json as Markdown.
 
 usage: tools/results-table.py REPORT.json [--replace README.md]
 
-Columns: filter | RMSE vs truth | PSNR vs truth | twin | PSNR vs twin | GPU ms |
+compare: filter | RMSE vs truth | PSNR vs truth | twin | PSNR vs twin | GPU ms |
 ratio to hw-trilinear | texels/pixel. A missing field prints "–"; the ratio column is "–"
-when the report has no hw-trilinear timing. With --replace FILE, the lines between
+when the report has no hw-trilinear timing.
+sequence (its report has "command": "sequence"): filter | RMSE mean | RMSE worst (frame) |
+flicker | change per frame | GPU ms per frame, then a row for the truth's own change. With --replace FILE, the lines between
 `<!-- results:begin -->` and `<!-- results:end -->` in FILE are replaced by the table
 (written to a temporary file, then renamed); otherwise the table goes to stdout.
 Standard library only.
@@ -73,19 +75,39 @@ def table(report):
     return "\n".join(rows) + "\n"
 
 
+def sequence_table(report):
+    rows = [
+        "| filter | RMSE mean | RMSE worst (frame) | flicker | change per frame | GPU ms per frame |",
+        "| --- | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for f in report.get("filters") or []:
+        s = get(f, "summary") or {}
+        worst = fmt(get(s, "rmse_worst"), ".4f")
+        if number(get(s, "rmse_worst_frame")):
+            worst += f" ({get(s, 'rmse_worst_frame')})"
+        cells = [str(get(f, "name") or DASH), fmt(get(s, "rmse_mean"), ".4f"), worst, fmt(get(s, "flicker"), ".5f"),
+                 fmt(get(s, "change"), ".5f"), fmt(get(s, "gpu_ms_median"), ".2f")]
+        rows.append("| " + " | ".join(cells) + " |")
+    truth = get(report, "truth", "summary") or {}
+    rows.append(f"| truth ({get(report, 'truth', 'name') or DASH}) | – | – | 0 | {fmt(get(truth, 'change'), '.5f')} | "
+                f"{fmt(get(truth, 'gpu_ms_median'), '.2f')} |")
+    return "\n".join(rows) + "\n"
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("report", help="report.json written by texfilter compare")
-    parser.add_argument("--replace", metavar="FILE", help="replace the results block of FILE (e.g. README.md)")
+    parser.add_argument("report", help="report.json written by texfilter compare or texfilter sequence")
+    parser.add_argument("--replace", metavar="FILE", help="replace the results block (compare) or the sequence block of FILE")
     args = parser.parse_args(argv)
     try:
         with open(args.report, encoding="utf-8") as fh:
             report = json.load(fh)
         if not isinstance(report, dict):
             raise ValueError(f"{args.report}: not a JSON object")
-        block = table(report)
+        sequence = report.get("command") == "sequence"
+        block = sequence_table(report) if sequence else table(report)
         if args.replace:
-            replace_block(args.replace, "results", block)
+            replace_block(args.replace, "sequence" if sequence else "results", block)
         else:
             sys.stdout.write(block)
     except (OSError, ValueError) as e:  # json.JSONDecodeError is a ValueError

@@ -28,7 +28,7 @@ endfunction()
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(file include/texfilter/ewa.glsl include/texfilter/trilinear.glsl include/texfilter/lod.glsl
              share/texfilter/cmake/texfilter-config.cmake share/texfilter/cmake/texfilter-config-version.cmake
-             share/texfilter/shaders/scene.vert.spv)
+             share/texfilter/shaders/scene.vert.spv share/texfilter/plot.py)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "install: ${prefix}/${file} is missing")
   endif()

@@ -1,6 +1,7 @@
 // test_camera_path.cpp — [path] in scene files (dolly, orbit, keyframes): parsing, its file:line
 // errors, and the camera at each frame (constant speed, frame 0 = [camera], last = the path's end).
 #include "core/scene.h"
+#include "scene_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -9,32 +10,17 @@
 
 namespace {
 
-// [camera] eye (0, 1, 4), target (0, 0, 0), up y; the [path] table starts at line 9.
-const char* kBase = R"(name = "t"
-[camera]
-eye = [0, 1, 4]
-target = [0, 0, 0]
-[texture]
-kind = "checker"
-[[mesh]]
-kind = "plane"
-)";
-
+// kMinimal's [camera]: eye (0, 1, 4), target (0, 0, 0), up y. A [path] appended starts at line 9.
 Scene parseOk(const std::string& path) {
   Scene scene;
   std::string error;
-  EXPECT_TRUE(parseScene(scene, std::string(kBase) + path, "path.toml", error)) << error;
+  EXPECT_TRUE(parseScene(scene, std::string(kMinimal) + path, "path.toml", error)) << error;
   return scene;
 }
 
-// The error must start with "bad.toml:<line>: " and contain `fragment`.
-void expectError(const std::string& path, int line, const std::string& fragment) {
-  Scene scene;
-  std::string error;
-  EXPECT_FALSE(parseScene(scene, std::string(kBase) + path, "bad.toml", error)) << path;
-  std::string prefix = "bad.toml:" + std::to_string(line) + ": ";
-  EXPECT_EQ(error.rfind(prefix, 0), 0u) << "error: " << error << "\nexpected prefix: " << prefix;
-  EXPECT_NE(error.find(fragment), std::string::npos) << "error: " << error << "\nexpected: " << fragment;
+// The error of kMinimal with `path` appended must be at bad.toml:<line> and contain `fragment`.
+void expectPathError(const std::string& path, int line, const std::string& fragment) {
+  expectError(std::string(kMinimal) + path, line, fragment);
 }
 
 void expectNear(glm::vec3 a, glm::vec3 b, float eps, const std::string& what) {
@@ -146,61 +132,61 @@ TEST(CameraPath, ShippedPathScenes) {
 }
 
 TEST(CameraPathErrors, KindAndFrames) {
-  expectError("[path]\nframes = 4\n", 9, "[path]: missing required key kind");
-  expectError("[path]\nkind = \"spline\"\nframes = 4\n", 10, "[path] kind = \"spline\": expected \"dolly\" | \"orbit\" | \"keyframes\"");
-  expectError("[path]\nkind = \"dolly\"\nmove = [0, 0, 1]\n", 9, "[path]: missing required key frames");
-  expectError("[path]\nkind = \"dolly\"\nframes = 1\nmove = [0, 0, 1]\n", 11, "[path] frames = 1: must be in [2, 100000]");
-  expectError("[path]\nkind = \"dolly\"\nframes = 4.5\nmove = [0, 0, 1]\n", 11, "expected an integer");
+  expectPathError("[path]\nframes = 4\n", 9, "[path]: missing required key kind");
+  expectPathError("[path]\nkind = \"spline\"\nframes = 4\n", 10, "[path] kind = \"spline\": expected \"dolly\" | \"orbit\" | \"keyframes\"");
+  expectPathError("[path]\nkind = \"dolly\"\nmove = [0, 0, 1]\n", 9, "[path]: missing required key frames");
+  expectPathError("[path]\nkind = \"dolly\"\nframes = 1\nmove = [0, 0, 1]\n", 11, "[path] frames = 1: must be in [2, 100000]");
+  expectPathError("[path]\nkind = \"dolly\"\nframes = 4.5\nmove = [0, 0, 1]\n", 11, "expected an integer");
   Scene scene;
   std::string error;
-  EXPECT_FALSE(parseScene(scene, std::string("path = 3\n") + kBase, "bad.toml", error));
+  EXPECT_FALSE(parseScene(scene, std::string("path = 3\n") + kMinimal, "bad.toml", error));
   EXPECT_EQ(error, "bad.toml:1: path = 3: expected a table [path]");
 }
 
 TEST(CameraPathErrors, KeysOfAnotherKind) {
-  expectError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, 0, 1]\ndegrees = 30\n", 13,
+  expectPathError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, 0, 1]\ndegrees = 30\n", 13,
               "[path] (\"dolly\") degrees: unknown key");
-  expectError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 30\nmove = [0, 0, 1]\n", 13,
+  expectPathError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 30\nmove = [0, 0, 1]\n", 13,
               "[path] (\"orbit\") move: unknown key");
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\naxis = [0, 1, 0]\n[[path.key]]\neye = [1, 1, 1]\ntarget = [0, 0, 0]\n",
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\naxis = [0, 1, 0]\n[[path.key]]\neye = [1, 1, 1]\ntarget = [0, 0, 0]\n",
               12, "[path] (\"keyframes\") axis: unknown key");
 }
 
 TEST(CameraPathErrors, DollyAndOrbitValues) {
-  expectError("[path]\nkind = \"dolly\"\nframes = 4\n", 9, "missing required key move");
-  expectError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, 0, 0]\n", 12, "must be non-zero");
-  expectError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, 0]\n", 12, "expected an array of 3 numbers");
-  expectError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, nan, 0]\n", 12, "must be a finite number");
-  expectError("[path]\nkind = \"orbit\"\nframes = 4\n", 9, "missing required key degrees");
-  expectError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 0\n", 12, "[path] degrees = 0: must be non-zero");
-  expectError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 1e9\n", 12, "in [-36000, 36000]");
-  expectError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 30\naxis = [0, 0, 0]\n", 13, "[path] axis: must be non-zero");
+  expectPathError("[path]\nkind = \"dolly\"\nframes = 4\n", 9, "missing required key move");
+  expectPathError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, 0, 0]\n", 12, "must be non-zero");
+  expectPathError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, 0]\n", 12, "expected an array of 3 numbers");
+  expectPathError("[path]\nkind = \"dolly\"\nframes = 4\nmove = [0, nan, 0]\n", 12, "must be a finite number");
+  expectPathError("[path]\nkind = \"orbit\"\nframes = 4\n", 9, "missing required key degrees");
+  expectPathError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 0\n", 12, "[path] degrees = 0: must be non-zero");
+  expectPathError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 1e9\n", 12, "in [-36000, 36000]");
+  expectPathError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 30\naxis = [0, 0, 0]\n", 13, "[path] axis: must be non-zero");
   // The arm (0, 1, 4) lies on the axis through the target: the eye would not move.
-  expectError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 30\naxis = [0, 1, 4]\n", 13, "eye lies on the orbit's axis");
+  expectPathError("[path]\nkind = \"orbit\"\nframes = 4\ndegrees = 30\naxis = [0, 1, 4]\n", 13, "eye lies on the orbit's axis");
 }
 
 TEST(CameraPathErrors, KeyframesValues) {
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\n", 9, "missing required [[path.key]]");
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\nkey = 3\n", 12, "expected one or more [[path.key]] tables");
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\n", 12,
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\n", 9, "missing required [[path.key]]");
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\nkey = 3\n", 12, "expected one or more [[path.key]] tables");
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\n", 12,
               "[[path.key]] #1: missing required key target");
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\ntarget = [0, 0, 0]\nup = [0, 1, 0]\n",
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\ntarget = [0, 0, 0]\nup = [0, 1, 0]\n",
               15, "[[path.key]] #1 up: unknown key");
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [0, 1, 4]\ntarget = [0, 0, 0]\n", 12,
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [0, 1, 4]\ntarget = [0, 0, 0]\n", 12,
               "[[path.key]] #1: the same eye and target as [camera]");
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\ntarget = [0, 0, 0]\n"
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\ntarget = [0, 0, 0]\n"
               "[[path.key]]\neye = [1, 1, 1]\ntarget = [0, 0, 0]\n",
               15, "[[path.key]] #2: the same eye and target as the key before");
-  expectError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\ntarget = [1, 1, true]\n", 14,
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [1, 1, 1]\ntarget = [1, 1, true]\n", 14,
               "[[path.key]] #1 target[2] = true: expected a number");
 }
 
 TEST(CameraPathErrors, EveryFrameMustHaveADefinedView) {
   // Straight above the target at the last frame: up (y) is parallel to the view direction there.
-  expectError("[path]\nkind = \"keyframes\"\nframes = 3\n[[path.key]]\neye = [0, 5, 0]\ntarget = [0, 0, 0]\n", 9,
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 3\n[[path.key]]\neye = [0, 5, 0]\ntarget = [0, 0, 0]\n", 9,
               "[path]: at frame 2 of 3: up is zero or parallel to the view direction");
   // Eye and target swap places: half way, frame 2 of 5, they meet.
-  expectError("[path]\nkind = \"keyframes\"\nframes = 5\n[[path.key]]\neye = [0, 0, 0]\ntarget = [0, 1, 4]\n", 9,
+  expectPathError("[path]\nkind = \"keyframes\"\nframes = 5\n[[path.key]]\neye = [0, 0, 0]\ntarget = [0, 1, 4]\n", 9,
               "[path]: at frame 2 of 5: eye and target coincide");
   // The same path sampled at 4 frames never lands on the bad point: pathProblem checks what is rendered.
   Scene scene = parseOk("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [0, 0, 0]\ntarget = [0, 1, 4]\n");

@@ -1,5 +1,6 @@
 // test_scene.cpp — scene parsing, its errors (file:line), mesh triangles and the camera matrix.
 #include "core/scene.h"
+#include "scene_test_util.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -33,34 +34,6 @@ std::string readText(const std::string& path) {
   std::stringstream text;
   text << file.rdbuf();
   return text.str();
-}
-
-// A minimal valid scene; tests append or replace lines to break it.
-const char* kMinimal = R"(name = "t"
-[camera]
-eye = [0, 1, 4]
-target = [0, 0, 0]
-[texture]
-kind = "checker"
-[[mesh]]
-kind = "plane"
-)";
-
-// Parses text as "bad.toml" and returns the error ("" on success).
-std::string parseError(const std::string& text) {
-  Scene scene;
-  std::string error;
-  if (parseScene(scene, text, "bad.toml", error))
-    return "";
-  return error;
-}
-
-// The error must start with "bad.toml:<line>: " and contain `fragment`.
-void expectError(const std::string& text, int line, const std::string& fragment) {
-  std::string error = parseError(text);
-  std::string prefix = "bad.toml:" + std::to_string(line) + ": ";
-  EXPECT_EQ(error.rfind(prefix, 0), 0u) << "error: " << error << "\nexpected prefix: " << prefix;
-  EXPECT_NE(error.find(fragment), std::string::npos) << "error: " << error << "\nexpected: " << fragment;
 }
 
 } // namespace
