@@ -179,34 +179,32 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   std::vector<const FilterInfo*> filters;
   std::string error;
   if (!parseFilterList(filters, c.filters, error)) {
-    std::fprintf(stderr, "texfilter: --filters: %s\n", error.c_str());
+    printError("--filters: " + error);
     return kExitBadInput;
   }
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
-  Scene scene;
-  if (!loadSceneForCommand(scene, c.common)) return kExitBadInput;
   Staging staging;
-  if (!beginStaging(staging, c.outDir, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
-    return kExitBadInput;
-  }
-  auto fail = [&](int code) {
-    discardStaging(staging);
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
-    return code;
+  RendererRequest request;
+  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
+    if (beginStaging(staging, c.outDir, error)) return int(kExitOk);
+    printError(error);
+    return int(kExitBadInput);
   };
-
-  Device device;
-  if (!openDevice(device, deviceName)) { // openDevice has said why
+  RenderSession session;
+  int code = openRenderer(session, c.common, deviceName, request);
+  if (code != kExitOk) {
     discardStaging(staging);
-    return kExitNoDevice;
+    return code;
   }
-  Renderer renderer;
-  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error)) return closeDevice(device, fail(kExitBadInput));
+  auto fail = [&](int failure) {
+    discardStaging(staging);
+    printError(error);
+    return failure;
+  };
+  Renderer& renderer = session.renderer;
 
   RenderOutput reference;
   std::vector<FilterResult> results;
-  int code = kExitOk;
   if (!renderOne(renderer, *findFilter("supersample"), c.common.settings, 1, reference, error)) {
     code = fail(kExitBadInput);
   } else {
@@ -216,7 +214,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   }
   if (code == kExitOk) {
     double wall = secondsSince(start);
-    json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
+    json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
     if (!writeOutputs(staging.folder, reference, results, error) ||
         !writeJsonFile(staging.folder + "/report.json", report, error) || !publishStaging(staging, error))
       code = fail(kExitFailure);
@@ -225,6 +223,5 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
                    c.outDir.c_str(), results.size(), wall,
                    secondsSince(start));
   }
-  destroyRenderer(renderer);
-  return closeDevice(device, code);
+  return closeRenderer(session, code);
 }

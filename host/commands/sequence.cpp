@@ -44,8 +44,7 @@ struct Track {
 /// Everything one run needs.
 struct Sequence {
   const SequenceCommand* command = nullptr;
-  Scene scene;
-  Renderer renderer;
+  RenderSession session; // scene, device, renderer (openRenderer)
   Staging staging;
   int frames = 0;
   std::vector<int> stripFrames;
@@ -65,15 +64,15 @@ const char* pathKindName(PathKind kind) {
 
 // The frame count (--frames, else the path's) and its check; false with an error (bad input).
 bool resolveFrames(Sequence& s, std::string& error) {
-  const CameraPath& path = s.scene.cameraPath;
+  const CameraPath& path = s.session.scene.cameraPath;
   s.frames = s.command->frames > 0 ? s.command->frames : path.frames;
   if (s.frames < 2) {
-    error = s.scene.path + ": the scene has no [path]: pass --frames N (N >= 2) to render N frames of its still camera";
+    error = s.session.scene.path + ": the scene has no [path]: pass --frames N (N >= 2) to render N frames of its still camera";
     return false;
   }
-  std::string problem = pathProblem(s.scene, s.frames);
+  std::string problem = pathProblem(s.session.scene, s.frames);
   if (!problem.empty()) {
-    error = s.scene.path + ": [path] with --frames " + std::to_string(s.frames) + ": " + problem;
+    error = s.session.scene.path + ": [path] with --frames " + std::to_string(s.frames) + ": " + problem;
     return false;
   }
   int columns = std::min(kStripFrames, s.frames);
@@ -101,7 +100,7 @@ bool beginTrack(Sequence& s, Track& t, const FilterInfo* filter, std::string& er
   t.filter = filter;
   t.isTruth = filter->family == FilterFamily::Supersample;
   std::string gifPath = s.staging.folder + "/" + filter->name + ".gif";
-  if (!beginGif(t.gif, gifPath, s.renderer.width, s.renderer.height, kGifFramesPerSecond, error)) return false;
+  if (!beginGif(t.gif, gifPath, s.session.renderer.width, s.session.renderer.height, kGifFramesPerSecond, error)) return false;
   std::error_code ec;
   if (s.command->keepFrames && !std::filesystem::create_directory(frameFolder(s, t), ec)) {
     error = frameFolder(s, t) + ": cannot create (" + ec.message() + ")";
@@ -136,7 +135,7 @@ bool addFrame(Sequence& s, Track& t, int frame, const RenderOutput& out, const I
 // The settings of one frame of a track: the command's, one draw, timed when the device can.
 RenderSettings frameSettings(const Sequence& s) {
   RenderSettings settings = s.command->common.settings;
-  settings.time = s.renderer.device->timestamps;
+  settings.time = s.session.renderer.device->timestamps;
   settings.frames = 1;
   return settings;
 }
@@ -144,8 +143,8 @@ RenderSettings frameSettings(const Sequence& s) {
 // Frame t: move the camera, render the truth, then each filter against it. Render errors are
 // bad input (what the device cannot do with these settings), write errors failures.
 bool renderFrame(Sequence& s, int frame, int& code, std::string& error) {
-  Renderer& r = s.renderer;
-  r.viewProj = cameraViewProj(cameraAtFrame(s.scene, frame, s.frames), float(r.width) / float(r.height));
+  Renderer& r = s.session.renderer;
+  r.viewProj = cameraViewProj(cameraAtFrame(s.session.scene, frame, s.frames), float(r.width) / float(r.height));
   RenderOutput truth, out;
   code = kExitBadInput;
   if (!renderFilter(r, *s.truth.filter, frameSettings(s), truth, error)) return false;
@@ -203,13 +202,13 @@ json reportJson(const Sequence& s, double wallSeconds) {
   json filters = json::array();
   for (const Track& t : s.filters)
     filters.push_back({{"name", t.filter->name}, {"frames", t.frames}, {"summary", summaryJson(t)}});
-  const CameraPath& path = s.scene.cameraPath;
+  const CameraPath& path = s.session.scene.cameraPath;
   return {{"command", "sequence"},
-          {"scene", s.scene.name},
-          {"scene_file", s.scene.path},
-          {"width", s.renderer.width},
-          {"height", s.renderer.height},
-          {"device", deviceDescription(*s.renderer.device)},
+          {"scene", s.session.scene.name},
+          {"scene_file", s.session.scene.path},
+          {"width", s.session.renderer.width},
+          {"height", s.session.renderer.height},
+          {"device", deviceDescription(*s.session.renderer.device)},
           {"frames", s.frames},
           {"path", {{"kind", pathKindName(path.kind)}, {"frames_in_scene", path.frames > 0 ? json(path.frames) : json(nullptr)}}},
           {"reference", "supersample"},
@@ -270,7 +269,7 @@ bool writeReportAndPlots(Sequence& s, json report, std::string& error) {
     return false;
   }
   if (plots.status == PlotStatus::Unavailable) // not an error: every number is in report.json
-    std::fprintf(stderr, "texfilter: warning: sequence: no plots (error.png, flicker.png): %s\n", plots.message.c_str());
+    printError("warning: sequence: no plots (error.png, flicker.png): " + plots.message);
   bool drawn = plots.status == PlotStatus::Ok;
   report["plots"] = {{"status", drawn ? "drawn" : "skipped"},
                      {"files", drawn ? json({"error.png", "flicker.png"}) : json::array()},
@@ -316,34 +315,32 @@ int runSequence(SequenceCommand& c, const std::string& deviceName) {
   std::vector<const FilterInfo*> filters;
   std::string error;
   if (!parseFilters(filters, c.filters, error)) {
-    std::fprintf(stderr, "texfilter: --filters: %s\n", error.c_str());
+    printError("--filters: " + error);
     return kExitBadInput;
   }
-  if (!loadSceneForCommand(s.scene, c.common)) return kExitBadInput;
-  if (!resolveFrames(s, error) || !beginStaging(s.staging, c.outDir, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
-    return kExitBadInput;
-  }
-  Device device;
-  if (!openDevice(device, deviceName)) { // openDevice has said why
-    discardStaging(s.staging);
-    return kExitNoDevice;
-  }
-  bool needsRipmap = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return f->family == FilterFamily::Aniso; });
-  int code = kExitBadInput;
-  if (createRenderer(s.renderer, device, s.scene, s.scene.width, s.scene.height, error, needsRipmap)) {
-    for (const FilterInfo* f : filters) s.filters.push_back(Track{f});
-    code = renderAndWrite(s, start, error);
-    if (code == kExitOk && !publishStaging(s.staging, error)) code = kExitFailure;
-    if (code == kExitOk && !c.quiet)
-      std::fprintf(stderr, "sequence: wrote %s (%d frames, %zu filters, %.1f s)\n", c.outDir.c_str(), s.frames,
-                   s.filters.size(), secondsSince(start));
-  }
+  RendererRequest request;
+  // Only the aniso family reads the ripmap atlas (4x the base level's memory): build it for them.
+  request.withRipmap = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return f->family == FilterFamily::Aniso; });
+  request.beforeDevice = [&](DeviceOptions&) { // the frame count and the output folder, once the scene is known good
+    if (resolveFrames(s, error) && beginStaging(s.staging, c.outDir, error)) return int(kExitOk);
+    printError(error);
+    return int(kExitBadInput);
+  };
+  int code = openRenderer(s.session, c.common, deviceName, request);
   if (code != kExitOk) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    discardStaging(s.staging);
+    return code;
+  }
+  for (const FilterInfo* f : filters) s.filters.push_back(Track{f});
+  code = renderAndWrite(s, start, error);
+  if (code == kExitOk && !publishStaging(s.staging, error)) code = kExitFailure;
+  if (code == kExitOk && !c.quiet)
+    std::fprintf(stderr, "sequence: wrote %s (%d frames, %zu filters, %.1f s)\n", c.outDir.c_str(), s.frames,
+                 s.filters.size(), secondsSince(start));
+  if (code != kExitOk) {
+    printError(error);
     abandonTracks(s);
     discardStaging(s.staging);
   }
-  destroyRenderer(s.renderer);
-  return closeDevice(device, code);
+  return closeRenderer(s.session, code);
 }

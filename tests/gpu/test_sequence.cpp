@@ -139,7 +139,9 @@ TEST(Sequence, MovingPathReportFilesAndFrames) {
     EXPECT_TRUE(fs::is_regular_file(dir / (name + ".gif")));
   }
 
-  // One GIF per filter and one of the truth, a frame per path frame, none of them blank.
+  // One GIF per filter and one of the truth, a frame per path frame, none of them blank. Pixel
+  // values of frames after the first are not compared: OpenImageIO 2.4's GIF reader composes the
+  // transparent (unchanged) pixels of those frames wrongly (docs/sequence.md, Outputs).
   for (std::string name : {"supersample", "hw-nearest", "hw-trilinear", "ewa"}) {
     std::vector<ImageF> frames = readSubimages(dir / (name + ".gif"));
     ASSERT_EQ(frames.size(), 4u) << name;
