@@ -80,10 +80,11 @@ add_subdirectory(host/commands)
 # Install components (docs/snippets.md, "Installing"):
 #   snippets  the GLSL snippets, the CMake package and the licence: what a shader project needs
 #             (cmake --install build --component snippets --prefix P)
-#   runtime   the texfilter binary and the harness SPIR-V it loads
+#   runtime   the texfilter binary, the harness SPIR-V it loads and the plotting script (plot.py)
 # A plain `cmake --install build` installs both.
 install(TARGETS texfilter RUNTIME DESTINATION bin COMPONENT runtime)
 install(FILES ${TEXFILTER_SPIRV} DESTINATION share/texfilter/shaders COMPONENT runtime)
+install(PROGRAMS tools/plot.py DESTINATION share/texfilter COMPONENT runtime) # the plots `texfilter sequence` draws
 install(DIRECTORY shaders/include/texfilter DESTINATION include COMPONENT snippets)
 install(FILES LICENSE DESTINATION share/doc/texfilter COMPONENT snippets)
 include(cmake/package.cmake)

@@ -55,7 +55,8 @@ if(COMPONENT)
 else()
   run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
   set(expected include/texfilter/ewa.glsl include/texfilter/trilinear.glsl include/texfilter/lod.glsl
-               ${package_files} share/texfilter/shaders/scene.vert.spv bin/texfilter)
+               ${package_files} share/texfilter/shaders/scene.vert.spv share/texfilter/plot.py
+               bin/texfilter)
   set(runtime TRUE)
 endif()
 foreach(file ${expected})
