@@ -26,6 +26,7 @@ set(TEXFILTER_SHADER_SOURCES
   shaders/classic.frag
   shaders/aniso.frag
   shaders/supersample.frag
+  shaders/stochastic.frag
 )
 set(TEXFILTER_SPIRV_DIR ${CMAKE_BINARY_DIR}/shaders)
 set(TEXFILTER_SPIRV)

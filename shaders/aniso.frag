@@ -8,8 +8,8 @@
 //   kFilterEwaApprox  ewa-approx     tf_ewa_approx: trilinear probes through sceneTexture's
 //                                    sampler (the host gives it trilinear filtering, no aniso)
 //   kFilterDebugCost  debug-cost     texels read per pixel by the filter pc.costFilter
-//                                    (kFilterTrilinear, kFilterRipmap, kFilterEwa or
-//                                    kFilterEwaApprox), as a heat map
+//                                    (kFilterTrilinear, kFilterRipmap, kFilterEwa,
+//                                    kFilterEwaApprox, or a stochastic filter: 1 texel), as a heat map
 // Every filter writes outStats = (texels read, D used): D is the ripmap's coarser axis level,
 // EWA's level (fractional; the integer level in lavapipe mode), the probes' level of ewa-approx,
 // the lecture's D for trilinear.
@@ -37,6 +37,7 @@
 // Probe loops bounded per subgroup (uniform control flow: lavapipe samples per lane otherwise).
 #define TF_EWA_APPROX_SUBGROUP_LOOP
 #include "texfilter/ewa_approx.glsl"
+#include "harness_stochastic.glsl" // debug-cost of the stochastic filters
 
 // The debug-cost ramp (see the header).
 vec3 costColor(int texels) {
@@ -70,6 +71,9 @@ vec4 runFilter(int filterId, vec2 uv, vec2 duvDx, vec2 duvDy, out int texels, ou
   }
   if (filterId == kFilterEwaApprox) {
     return tf_ewa_approx(sceneTexture, uv, dx, dy, pc.maxAniso, texels, lod);
+  }
+  if (filterId == kFilterStfBilinear || filterId == kFilterStfTrilinear) {
+    return harnessStochastic(filterId, uv, harnessManualLod(duvDx, duvDy), texels, lod);
   }
   if (filterId == kFilterTrilinear) {
     lod = tf_lod(dx, dy, vec2(textureSize(sceneTexture, 0)));

@@ -18,9 +18,11 @@ layout(constant_id = kSpecDerivMode) const int kDerivMode = 0; // kDerivs* (--de
 // 1: ripmapAtlas holds sRGB-encoded bytes in a UNORM format (the scene texture is sRGB); the ripmap
 // decodes them (TF_RIPMAP_SRGB_BYTES).
 layout(constant_id = kSpecRipmapSrgbBytes) const int kRipmapSrgbBytes = 0;
+layout(constant_id = kSpecNoise) const int kNoise = 2; // kNoise* (= TF_NOISE_*) of the stochastic filters
 
 layout(set = 0, binding = kBindingTexture) uniform sampler2D sceneTexture;
 layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;
+layout(set = 0, binding = kBindingNoise) uniform sampler2D noiseTile; // blue-noise tile (RGBA, texelFetch)
 
 layout(location = 0) in vec2 vUv;
 layout(location = 1) noperspective in vec2 vUvAffine;

@@ -21,6 +21,7 @@ using ivec2 = glm::ivec2;
 TF_CONST kBindingTexture = 0;  // sampler2D: the scene texture with its mip chain (hardware sampler per filter)
 TF_CONST kBindingRipmap = 1;   // sampler2D: the ripmap atlas (read with texelFetch)
 TF_CONST kBindingVertices = 2; // storage buffer: the flattened triangle list (vertex pulling)
+TF_CONST kBindingNoise = 3;    // sampler2D: the blue-noise tile of the stochastic filters (RGBA32F, texelFetch)
 
 // Colour attachments.
 TF_CONST kAttachmentColor = 0; // RGBA32F linear colour
@@ -44,7 +45,8 @@ TF_CONST kSpecEmulation = 1;       // kEmulate* bits
 TF_CONST kSpecWrapMode = 2;        // kWrap* of the scene texture
 TF_CONST kSpecDerivMode = 3;       // kDerivs*
 TF_CONST kSpecRipmapSrgbBytes = 4; // 1: the ripmap atlas holds sRGB bytes in a UNORM format (shader decodes)
-TF_CONST kSpecCount = 5;
+TF_CONST kSpecNoise = 5;           // kNoise*: the random numbers of the stochastic filters (--noise)
+TF_CONST kSpecCount = 6;
 TF_CONST kEmulateLavapipe = 1;          // bit 0: lavapipe's piecewise-linear log2 for D (classic)
                                         //        and lavapipe's own EWA for ewa (aniso)
 TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction truncated to N bits
@@ -52,6 +54,11 @@ TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction 
 // Pixel filters of the supersampled reference (--pixel-filter).
 TF_CONST kPixelFilterBox = 0;      // the pixel's square, uniform weights (default)
 TF_CONST kPixelFilterGaussian = 1; // radius 1.5 px, sigma 0.5 px, minus its value at the radius
+
+// Noise kinds of the stochastic filters (--noise), as texfilter/noise.glsl's TF_NOISE_*.
+TF_CONST kNoiseWhite = 0; // pcg3d hash of (pixel, frame)
+TF_CONST kNoiseR2 = 1;    // Roberts' R_d sequence over frames, hashed offset per pixel
+TF_CONST kNoiseBlue = 2;  // R_d over frames from a blue-noise tile's offset per pixel (default)
 
 // Filter ids (constant_id kSpecFilterId).
 TF_CONST kFilterHardware = 0;   // hw-*: texture() through the sampler the host configured
@@ -69,6 +76,9 @@ TF_CONST kFilterDebugCost = 11;
 TF_CONST kFilterSupersample = 12;
 TF_CONST kFilterTrilinearGrad = 13;
 TF_CONST kFilterHardwareLod = 14; // hw-trilinear-lod: textureLod at the sampler's own LOD (hardware.frag)
+// Stochastic filters (stochastic.frag): one texel per pixel, drawn with its filter weight.
+TF_CONST kFilterStfBilinear = 20;
+TF_CONST kFilterStfTrilinear = 21;
 
 // Push constants: one block shared by every pipeline (<= 128 bytes, the guaranteed minimum).
 #ifdef __cplusplus
@@ -85,6 +95,7 @@ layout(push_constant) uniform PushConstants {
   int pixelFilter;    // supersample: kPixelFilter*
   int affineUv;       // 1: interpolate uv affinely in screen space (noperspective) to show the error
   int costFilter;     // debug-cost: which filter's cost is shown (a kFilter* id)
+  int frame;          // stochastic filters: the frame index (--frame; accumulation counts up)
 #ifdef __cplusplus
 };
 static_assert(sizeof(PushConstants) <= 128, "push constants must fit the guaranteed 128 bytes");

@@ -10,6 +10,7 @@ add_executable(texfilter_unit_tests
   unit/test_reference_ewa.cpp
   unit/test_metrics.cpp
   unit/test_flicker.cpp
+  unit/test_stochastic.cpp
 )
 target_link_libraries(texfilter_unit_tests PRIVATE texfilter_core GTest::gtest_main)
 target_compile_definitions(texfilter_unit_tests PRIVATE

@@ -14,6 +14,17 @@ bool parseDerivMode(int& mode, const std::string& text, std::string& error) {
   return false;
 }
 
+bool parseNoiseKind(int& kind, const std::string& text, std::string& error) {
+  for (int k : {tf::kNoiseWhite, tf::kNoiseR2, tf::kNoiseBlue})
+    if (text == noiseName(k)) { kind = k; return true; }
+  error = "--noise " + text + ": expected white, r2 or blue";
+  return false;
+}
+
+const char* noiseName(int kind) {
+  return kind == tf::kNoiseWhite ? "white" : kind == tf::kNoiseR2 ? "r2" : "blue";
+}
+
 bool hasImageExtension(const std::string& path) {
   auto endsWith = [&](const char* ext) {
     std::string e(ext);
@@ -35,7 +46,8 @@ bool loadSceneForCommand(Scene& scene, CommonOptions& options) {
   options.settings.pixelFilter = options.pixelFilter == "gaussian" ? tf::kPixelFilterGaussian : tf::kPixelFilterBox;
   options.settings.emulation = (options.emulateLavapipe ? tf::kEmulateLavapipe : 0) |
                                (options.mipFractionBits << tf::kEmulateFractionShift);
-  if (!parseDerivMode(options.settings.derivMode, options.derivs, error)) {
+  if (!parseDerivMode(options.settings.derivMode, options.derivs, error) ||
+      !parseNoiseKind(options.settings.noise, options.noise, error)) {
     printError(error);
     return false;
   }

@@ -26,6 +26,7 @@ struct CommonOptions {
   bool emulateLavapipe = false;// --emulate-lavapipe
   int mipFractionBits = 0;     // --mip-fraction-bits
   std::string pixelFilter = "box"; // --pixel-filter box|gaussian
+  std::string noise = "blue";  // --noise white|r2|blue (stochastic filters)
 };
 
 /// What a rendering command works with; openRenderer fills it. Renderer points at device: keep
@@ -65,6 +66,12 @@ bool openDevice(Device& device, const DeviceOptions& options);
 
 /// Destroys the device and turns validation messages into a failure: returns the exit code.
 int closeDevice(Device& device, int exitCode);
+
+/// Parses "white" / "r2" / "blue" into a kNoise* value.
+bool parseNoiseKind(int& kind, const std::string& text, std::string& error);
+
+/// The --noise name of a kNoise* value.
+const char* noiseName(int kind);
 
 /// Parses "fine" / "coarse" into a kDerivs* value.
 bool parseDerivMode(int& mode, const std::string& text, std::string& error);

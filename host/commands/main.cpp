@@ -31,6 +31,10 @@ static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
                 "emulate lavapipe's sampler: its piecewise-linear log2 for D; ewa: its EWA (one level, nearest texels, no clamp)");
   cmd->add_option("--mip-fraction-bits", o.mipFractionBits, "trilinear: truncate the blend fraction to N bits (0 = exact)")
       ->check(CLI::Range(0, 15));
+  cmd->add_option("--frame", o.settings.frame, "stochastic filters: the frame index of their noise (default 0)")
+      ->check(CLI::Range(0, 1 << 30));
+  cmd->add_option("--noise", o.noise, "stochastic filters' noise: white (hash), r2 (R_d sequence over frames) or blue (default)")
+      ->check(CLI::IsMember({"white", "r2", "blue"}));
 }
 
 static int runFilters() {
@@ -53,6 +57,8 @@ struct RenderCommand {
   std::string filter;
   std::string out;
   std::string costOf;
+  int accumulate = 0;     // --accumulate N: the mean of N frames (0: one frame)
+  double ema = 0.0;       // --ema A: their exponential moving average instead (0: off)
 };
 
 /// The options of render that need no scene: the filter, the output name, --cost-of.
@@ -69,11 +75,21 @@ static bool checkRenderOptions(RenderCommand& cmd, const FilterInfo*& filter) {
   }
   if (!cmd.costOf.empty()) {
     const FilterInfo* of = findFilter(cmd.costOf);
-    if (!of || !(of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso) || of->debug) {
-      printError("--cost-of " + cmd.costOf + ": expected trilinear, ripmap, ewa or ewa-approx");
+    bool known = of && (of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso ||
+                        of->family == FilterFamily::Stochastic);
+    if (!known || of->debug) {
+      printError("--cost-of " + cmd.costOf + ": expected trilinear, ripmap, ewa, ewa-approx or a stochastic filter (stf-*)");
       return false;
     }
     cmd.common.settings.costOf = of->shaderId;
+  }
+  if (cmd.ema > 0.0 && cmd.accumulate == 0) {
+    printError("--ema " + std::to_string(cmd.ema) + ": needs --accumulate N (the frames fed to the average)");
+    return false;
+  }
+  if (cmd.accumulate > 0 && cmd.common.settings.time) {
+    printError("--accumulate and --time: time single frames (--frames), not an accumulation");
+    return false;
   }
   return true;
 }
@@ -89,7 +105,10 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   RenderOutput output;
   std::string error;
   const Scene& scene = session.scene;
-  if (!renderFilter(session.renderer, *filter, cmd.common.settings, output, error) ||
+  bool rendered = cmd.accumulate > 0
+                      ? renderAccumulated(session.renderer, *filter, cmd.common.settings, cmd.accumulate, cmd.ema, output, error)
+                      : renderFilter(session.renderer, *filter, cmd.common.settings, output, error);
+  if (!rendered ||
       !writeImage(output.color, cmd.out, error)) {
     printError(error);
     code = kExitBadInput;
@@ -115,7 +134,11 @@ int main(int argc, char** argv) {
   addCommonOptions(renderCmd, render.common);
   renderCmd->add_option("--filter", render.filter, "filter name (see `texfilter filters`)")->required();
   renderCmd->add_option("--out", render.out, "output image: .png (sRGB 8-bit) or .exr (linear half)")->required();
-  renderCmd->add_option("--cost-of", render.costOf, "debug-cost: whose cost (trilinear, ripmap, ewa, ewa-approx)");
+  renderCmd->add_option("--cost-of", render.costOf, "debug-cost: whose cost (trilinear, ripmap, ewa, ewa-approx, stf-*)");
+  renderCmd->add_option("--accumulate", render.accumulate, "average N frames (frame indices --frame .. --frame + N - 1; plain mean)")
+      ->check(CLI::Range(1, 65536));
+  renderCmd->add_option("--ema", render.ema, "with --accumulate: exponential moving average, newest frame's weight A")
+      ->check(CLI::Range(1e-6, 1.0));
   renderCmd->add_flag("--time", render.common.settings.time, "measure the draw with timestamp queries and print it");
   renderCmd->add_option("--frames", render.common.settings.frames, "frames drawn (median time; default 1, 7 with --time)")
       ->check(CLI::Range(1, 32));

@@ -10,6 +10,8 @@ add_library(texfilter_core STATIC
   reference.cpp
   reference_ewa.cpp
   metrics.cpp
+  blue_noise.cpp
+  accumulate.cpp
   sheet.cpp
   errors.cpp
 )

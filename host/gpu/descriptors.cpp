@@ -23,19 +23,20 @@ static VkSampler createSampler(const Device& device, const SamplerConfig& config
 
 void createDescriptors(Renderer& r) {
   VkDevice device = r.device->device;
-  VkDescriptorSetLayoutBinding bindings[3] = {};
+  VkDescriptorSetLayoutBinding bindings[4] = {};
   bindings[0] = {uint32_t(tf::kBindingTexture), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[1] = {uint32_t(tf::kBindingRipmap), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[2] = {uint32_t(tf::kBindingVertices), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[3] = {uint32_t(tf::kBindingNoise), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo setInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  setInfo.bindingCount = 3;
+  setInfo.bindingCount = 4;
   setInfo.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &r.setLayout));
 
-  // One set per filter: 2 combined image samplers and 1 storage buffer each.
+  // One set per filter: 3 combined image samplers and 1 storage buffer each.
   uint32_t sets = uint32_t(allFilters().size());
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * sets},
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3 * sets},
                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets}};
   VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolInfo.maxSets = sets;
@@ -69,8 +70,9 @@ static VkSampler filterSampler(Renderer& r, const FilterInfo& filter, float lodB
 static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler sampler) {
   VkDescriptorImageInfo textureInfo = {sampler, r.texture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorImageInfo ripmapInfo = {r.ripmapSampler, r.ripmap.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo noiseInfo = {r.ripmapSampler, r.noise.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}; // texelFetch
   VkDescriptorBufferInfo bufferInfo = {r.vertices.buffer, 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet writes[3] = {};
+  VkWriteDescriptorSet writes[4] = {};
   for (VkWriteDescriptorSet& write : writes) {
     write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     write.dstSet = set;
@@ -85,7 +87,10 @@ static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler s
   writes[2].dstBinding = tf::kBindingVertices;
   writes[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   writes[2].pBufferInfo = &bufferInfo;
-  vkUpdateDescriptorSets(r.device->device, 3, writes, 0, nullptr);
+  writes[3].dstBinding = tf::kBindingNoise;
+  writes[3].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[3].pImageInfo = &noiseInfo;
+  vkUpdateDescriptorSets(r.device->device, 4, writes, 0, nullptr);
 }
 
 VkDescriptorSet filterDescriptorSet(Renderer& r, const FilterInfo& filter, float lodBias) {

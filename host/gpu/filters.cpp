@@ -16,6 +16,8 @@ static constexpr SamplerConfig aniso(float ratio) { return {.anisotropy = ratio}
 
 // The table: what each filter is. Fields not named keep FilterInfo's defaults (no twin, default
 // sampler, not manual, not debug, costOf -1).
+// Stochastic filters' twins are the deterministic filters they average to (their expected value),
+// not hardware modes.
 static const std::vector<FilterInfo> kFilters = {
     {.name = "hw-nearest", .description = "hardware sampler, nearest texel of level 0",
      .family = FilterFamily::Hardware, .shaderId = kFilterHardware, .sampler = kNearestLevel0},
@@ -53,6 +55,10 @@ static const std::vector<FilterInfo> kFilters = {
      .family = FilterFamily::Aniso, .shaderId = kFilterEwa, .twin = "hw-aniso16", .manual = true},
     {.name = "ewa-approx", .description = "a few trilinear probes along the ellipse's major axis (Feline-style)",
      .family = FilterFamily::Aniso, .shaderId = kFilterEwaApprox, .twin = "hw-aniso16", .manual = true},
+    {.name = "stf-bilinear", .description = "stochastic bilinear: one texel of level 0 per pixel, drawn with its bilinear weight (--noise, --frame)",
+     .family = FilterFamily::Stochastic, .shaderId = kFilterStfBilinear, .twin = "bilinear", .manual = true},
+    {.name = "stf-trilinear", .description = "stochastic trilinear: a level with its blend weight, then stf-bilinear in it; one texel per pixel",
+     .family = FilterFamily::Stochastic, .shaderId = kFilterStfTrilinear, .twin = "trilinear", .manual = true},
     {.name = "supersample", .description = "ground truth: N x N stratified bilinear samples of level 0 per pixel",
      .family = FilterFamily::Supersample, .shaderId = kFilterSupersample, .sampler = kBilinearLevel0},
     {.name = "debug-lod", .description = "heat map of the LOD D = log2 L",

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-enum class FilterFamily { Hardware, Classic, Aniso, Supersample };
+enum class FilterFamily { Hardware, Classic, Aniso, Supersample, Stochastic };
 
 struct SamplerConfig {
   VkFilter filter = VK_FILTER_LINEAR;                          // mag and min

@@ -47,6 +47,7 @@ static const char* familyShader(FilterFamily family) {
   case FilterFamily::Classic: return "classic.frag";
   case FilterFamily::Aniso: return "aniso.frag";
   case FilterFamily::Supersample: return "supersample.frag";
+  case FilterFamily::Stochastic: return "stochastic.frag";
   }
   return "";
 }
@@ -121,7 +122,7 @@ static VkPipeline createPipeline(const Renderer& r, VkShaderModule vert, VkShade
 }
 
 // Every kSpec* of shared.h has its entry below (the ids run 0 .. kSpecCount - 1).
-static_assert(tf::kSpecRipmapSrgbBytes + 1 == tf::kSpecCount, "a new kSpec* needs its line in pipelineKey");
+static_assert(tf::kSpecNoise + 1 == tf::kSpecCount, "a new kSpec* needs its line in pipelineKey");
 
 static PipelineKey pipelineKey(const Renderer& r, const FilterInfo& filter, const RenderSettings& s) {
   PipelineKey key = {filter.family, {}};
@@ -130,6 +131,7 @@ static PipelineKey pipelineKey(const Renderer& r, const FilterInfo& filter, cons
   key.constants[tf::kSpecWrapMode] = r.wrapMode;
   key.constants[tf::kSpecDerivMode] = s.derivMode;
   key.constants[tf::kSpecRipmapSrgbBytes] = r.ripmapSrgbBytes ? 1 : 0;
+  key.constants[tf::kSpecNoise] = s.noise;
   return key;
 }
 

@@ -5,6 +5,8 @@
 
 #include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
+#include "core/accumulate.h"
+#include "core/blue_noise.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +29,9 @@ static void uploadScene(Renderer& r, const Scene& scene, const TextureData& text
   VkFormat atlasFormat = r.ripmapSrgbBytes ? vulkanFormat(TexelFormat::Unorm8) : format;
   createImage(r.ripmap, device, ripmap.atlas.width, ripmap.atlas.height, 1, atlasFormat, usage);
   uploadLevels(r.ripmap, device, {ripmap.atlas}, texture.format);
+  const ImageF& noise = blueNoiseTile();
+  createImage(r.noise, device, noise.width, noise.height, 1, vulkanFormat(TexelFormat::Float32), usage);
+  uploadLevels(r.noise, device, {noise}, TexelFormat::Float32);
   r.level0Bytes = base.pixels.size() * texelBytes(texture.format);
   r.textureBytes = mipChainTexels(texture.levels) * texelBytes(texture.format);
   r.ripmapBytes = ripmap.atlas.pixels.size() * texelBytes(texture.format);
@@ -93,6 +98,7 @@ void destroyRenderer(Renderer& r) {
   destroyTimestampQueries(r.timestamps, *r.device);
   destroyImage(r.texture, *r.device);
   destroyImage(r.ripmap, *r.device);
+  destroyImage(r.noise, *r.device);
   destroyImage(r.color, *r.device);
   destroyImage(r.stats, *r.device);
   destroyImage(r.depth, *r.device);
@@ -112,6 +118,7 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   pc.pixelFilter = s.pixelFilter;
   pc.affineUv = s.affineUv ? 1 : 0;
   pc.costFilter = s.costOf >= 0 ? s.costOf : filter.costOf;
+  pc.frame = s.frame;
   return pc;
 }
 
@@ -258,6 +265,19 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
 
   copyReadback(r, output);
   output.gpuMs = (settings.time && r.timestamps.pool) ? medianFrameMs(*r.device, r.timestamps, frames) : -1.0;
+  return true;
+}
+
+bool renderAccumulated(Renderer& r, const FilterInfo& filter, const RenderSettings& settings, int frames,
+                       double emaAlpha, RenderOutput& output, std::string& error) {
+  Accumulator accumulator = makeAccumulator(r.width, r.height, emaAlpha);
+  RenderSettings s = settings;
+  for (int i = 0; i < frames; ++i) {
+    s.frame = settings.frame + i;
+    if (!renderFilter(r, filter, s, output, error)) return false;
+    addFrame(accumulator, output.color);
+  }
+  output.color = accumulatedImage(accumulator);
   return true;
 }
 

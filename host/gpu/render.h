@@ -22,6 +22,8 @@ struct RenderSettings {
   bool affineUv = false;    // interpolate uv affinely (the classic error), scene or --affine
   int emulation = 0;        // kEmulate* bits: --emulate-lavapipe, --mip-fraction-bits
   int costOf = -1;          // debug-cost: kFilter* whose cost is shown; -1: the filter's default
+  int frame = 0;            // stochastic filters: the frame index their noise is drawn for (--frame)
+  int noise = tf::kNoiseBlue; // stochastic filters: kNoise* (--noise)
   int frames = 1;           // frames drawn; with timing, the median of their draw times is reported
   bool time = false;        // measure draw time with timestamp queries
 };
@@ -62,6 +64,7 @@ struct Renderer {
   int width = 0, height = 0;
   // Scene resources.
   Image texture, ripmap;
+  Image noise;                  // the blue-noise tile (core/blue_noise.h), binding kBindingNoise
   Buffer vertices;
   uint32_t vertexCount = 0;
   glm::mat4 viewProj = glm::mat4(1.0f);
@@ -104,6 +107,12 @@ void destroyRenderer(Renderer& renderer);
 /// the device cannot honour (e.g. coarse derivatives without quad subgroup operations).
 bool renderFilter(Renderer& renderer, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
                   std::string& error);
+
+/// Renders `frames` frames of one filter with frame indices settings.frame, settings.frame + 1, ...
+/// and averages their colour (emaAlpha 0: the plain mean; else the exponential moving average of
+/// core/accumulate.h); output.stats are the last frame's. Errors as renderFilter.
+bool renderAccumulated(Renderer& renderer, const FilterInfo& filter, const RenderSettings& settings, int frames,
+                       double emaAlpha, RenderOutput& output, std::string& error);
 
 /// Records the barriers that make the colour, stats and depth targets drawable (their contents
 /// are discarded): what recordFilterDraw expects before the first draw of a frame.

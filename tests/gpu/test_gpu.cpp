@@ -12,6 +12,7 @@
 #include "shared.h"
 #include "testkit.h"
 #include "cli_run.h"
+#include "gpu_device.h"
 #include "core/textures.h"
 
 #include <gtest/gtest.h>
@@ -232,7 +233,7 @@ TEST_F(Gpu, ProbeD2ShowsLevel2) {
   Render r(scene, scene.width, scene.height);
   struct Expect { const char* filter; bool lod; };
   for (Expect e : {Expect{"hw-mip-nearest", false}, Expect{"hw-trilinear", false}, Expect{"mip-nearest", true},
-                   Expect{"trilinear", true}, Expect{"trilinear-lod", true}}) {
+                   Expect{"trilinear", true}, Expect{"trilinear-lod", true}, Expect{"stf-trilinear", true}}) {
     ASSERT_NE(findFilter(e.filter), nullptr) << e.filter;
     RenderOutput out = r.run(e.filter);
     int wrongColor = 0, wrongLod = 0;
@@ -465,6 +466,9 @@ TEST(Cli, CompareIntoInvalidOutGivesExit2AndNothingHalfWritten) {
   fs::permissions(ro, fs::perms::owner_all);
   fs::remove_all(ro);
 }
+
+Device* gpuTestDevice() { return gDevice; }
+const std::string& gpuTestDeviceError() { return gDeviceError; }
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);

@@ -1,0 +1,96 @@
+// texfilter/noise.glsl — the random numbers of stochastic texture filtering (texfilter/stf.glsl):
+// up to four numbers in [0, 1) per pixel and frame, of three kinds.
+//   white  an integer hash of (pixel, frame, dimension): independent everywhere. Error of an
+//          average over N frames falls as 1 / sqrt(N).
+//   r2     Roberts' R_d low-discrepancy sequence over frames (d = the numbers a filter draws: R2
+//          for two), started at a hashed offset per pixel (a Cranley-Patterson rotation). Error
+//          falls about as 1 / N; neighbouring pixels are independent (white in space).
+//   blue   the same sequence over frames, started at a blue-noise tile's value per pixel (one
+//          tile per dimension: the RGBA channels of `tile`), so each frame is blue noise in space
+//          (its error has little low-frequency energy) and each pixel still an R_d sequence in
+//          time: a spatio-temporal blue noise. The tile is the caller's (texfilter generates a
+//          void-and-cluster tile on the host: docs/stochastic.md).
+//
+// use: uvec3 tf_pcg3d(uvec3 v)                                       // 3 x 32-bit hash
+// use: vec4  tf_noise_white(uvec2 pixel, uint frame)
+// use: vec4  tf_noise_r2(uvec2 pixel, uint frame, int dims)           // dims: 1..4 (R_dims)
+// use: vec4  tf_noise_blue(sampler2D tile, uvec2 pixel, uint frame, int dims)
+// use: vec4  tf_noise(int kind, sampler2D tile, uvec2 pixel, uint frame, int dims) // TF_NOISE_*
+//
+// pixel: integer pixel coordinates (uvec2(gl_FragCoord.xy)); frame: the frame index (0, 1, ...);
+// tile: RGBA values in [0, 1), read with texelFetch at pixel mod its size (any filter mode).
+// Components past dims are 0 for r2 and blue, independent hashes for white.
+//
+// Formulas:
+//   pcg3d (M. Jarzynski, M. Olano, "Hash Functions for GPU Rendering", JCGT 9(3), 2020):
+//     v = v * 1664525 + 1013904223; v.x += v.y v.z; v.y += v.z v.x; v.z += v.x v.y;
+//     v ^= v >> 16; v.x += v.y v.z; v.y += v.z v.x; v.z += v.x v.y  (all mod 2^32).
+//   R_d (M. Roberts, "The Unreasonable Effectiveness of Quasirandom Sequences", 2018):
+//     phi_d the positive root of x^(d+1) = x + 1, alpha_i = phi_d^-i (i = 1..d),
+//     x_n = fract(s + n alpha), kept in 0.32 fixed point (exact for every n).
+//   numbers in [0, 1): the top 24 bits of a 32-bit value times 2^-24 (exact in a float).
+#ifndef TF_NOISE_GLSL
+#define TF_NOISE_GLSL
+
+#define TF_NOISE_WHITE 0
+#define TF_NOISE_R2 1
+#define TF_NOISE_BLUE 2
+
+// alpha_i * 2^32 of R_d for d = 1..4 (d = 1: the golden ratio sequence).
+const uvec4 TF_R_ALPHA[4] = uvec4[4](uvec4(2654435769u, 0u, 0u, 0u),
+                                     uvec4(3242174889u, 2447445414u, 0u, 0u),
+                                     uvec4(3518319155u, 2882110345u, 2360945575u, 0u),
+                                     uvec4(3679390609u, 3152041523u, 2700274806u, 2313257605u));
+
+uvec3 tf_pcg3d(uvec3 v) {
+  v = v * 1664525u + 1013904223u;
+  v.x += v.y * v.z;
+  v.y += v.z * v.x;
+  v.z += v.x * v.y;
+  v ^= v >> 16u;
+  v.x += v.y * v.z;
+  v.y += v.z * v.x;
+  v.z += v.x * v.y;
+  return v;
+}
+
+/// 32-bit values to numbers in [0, 1): the top 24 bits times 2^-24.
+vec4 tf_noise_unit(uvec4 bits) {
+  return vec4(bits >> 8u) * (1.0 / 16777216.0);
+}
+
+/// Four independent numbers per (pixel, frame): two pcg3d hashes (frame in z; the second with the
+/// frame's top bit flipped, which no realistic frame index reaches).
+vec4 tf_noise_white(uvec2 pixel, uint frame) {
+  uvec3 a = tf_pcg3d(uvec3(pixel, frame));
+  uvec3 b = tf_pcg3d(uvec3(pixel, frame ^ 0x80000000u));
+  return tf_noise_unit(uvec4(a, b.x));
+}
+
+/// R_dims over frames from the offset `start` (0.32 fixed point per dimension).
+vec4 tf_noise_sequence(uvec4 start, uint frame, int dims) {
+  int d = clamp(dims, 1, 4);
+  uvec4 x = start + frame * TF_R_ALPHA[d - 1];
+  return tf_noise_unit(x) * vec4(greaterThan(uvec4(d), uvec4(0u, 1u, 2u, 3u)));
+}
+
+vec4 tf_noise_r2(uvec2 pixel, uint frame, int dims) {
+  uvec3 a = tf_pcg3d(uvec3(pixel, 0x7fffffffu)); // the offset: a hash of the pixel alone
+  uvec3 b = tf_pcg3d(uvec3(pixel, 0xffffffffu));
+  return tf_noise_sequence(uvec4(a, b.x), frame, dims);
+}
+
+vec4 tf_noise_blue(sampler2D tile, uvec2 pixel, uint frame, int dims) {
+  uvec2 size = uvec2(textureSize(tile, 0));
+  vec4 b = texelFetch(tile, ivec2(pixel % size), 0);
+  uvec4 start = uvec4(clamp(b, 0.0, 1.0) * 16777215.0) << 8u; // 24 bits, as tf_noise_unit keeps
+  return tf_noise_sequence(start, frame, dims);
+}
+
+vec4 tf_noise(int kind, sampler2D tile, uvec2 pixel, uint frame, int dims) {
+  if (kind == TF_NOISE_WHITE) return tf_noise_white(pixel, frame);
+  if (kind == TF_NOISE_R2) return tf_noise_r2(pixel, frame, dims);
+  return tf_noise_blue(tile, pixel, frame, dims);
+}
+
+#endif // TF_NOISE_GLSL
