@@ -8,9 +8,10 @@
 #include "texfilter/noise.glsl"
 #include "texfilter/stf.glsl"
 
-// Numbers the filter draws per pixel (the R_d sequence's d): 2 for stf-bilinear, 3 for stf-trilinear.
+// Numbers the filter draws per pixel (the R_d sequence's d): one for stf-bilinear and
+// stf-trilinear (texfilter/stf.glsl remaps it for each decision).
 int harnessStfDims(int filterId) {
-  return filterId == kFilterStfBilinear ? 2 : 3;
+  return 1;
 }
 
 // Runs stochastic filter filterId at uv: texels = texels read (1: one texelFetch), lod = the D it
@@ -19,10 +20,10 @@ vec4 harnessStochastic(int filterId, vec2 uv, float d, out int texels, out float
   vec4 u = tf_noise(kNoise, noiseTile, uvec2(gl_FragCoord.xy), uint(pc.frame), harnessStfDims(filterId));
   texels = 1;
   lod = kNoLod;
-  if (filterId == kFilterStfBilinear) return tf_stf_bilinear(sceneTexture, uv, 0, kWrapMode, u.xy);
+  if (filterId == kFilterStfBilinear) return tf_stf_bilinear(sceneTexture, uv, 0, kWrapMode, u.x);
   if (filterId == kFilterStfTrilinear) {
     lod = d;
-    return tf_stf_trilinear_lambda(sceneTexture, uv, d, kWrapMode, u.xyz);
+    return tf_stf_trilinear_lambda(sceneTexture, uv, d, kWrapMode, u.x);
   }
   texels = 0;
   return vec4(1.0, 0.0, 1.0, 1.0); // not a stochastic filter id: magenta

@@ -54,7 +54,9 @@ protected:
     std::string error;
     const FilterInfo* info = findFilter(filter);
     EXPECT_NE(info, nullptr) << filter;
-    if (info && ready) EXPECT_TRUE(renderFilter(renderer, *info, settings, out, error)) << filter << ": " << error;
+    if (info && ready) {
+      EXPECT_TRUE(renderFilter(renderer, *info, settings, out, error)) << filter << ": " << error;
+    }
     return out;
   }
 };
@@ -144,9 +146,10 @@ TEST_F(Stf, FrameChangesNoiseOnly) {
 }
 
 // Unbiased: with white noise (independent per pixel and frame), the mean m of N frames has
-// E[(m - twin)^2] = s^2 / N per pixel, s^2 the frames' variance. So over all pixels and channels
-// sum (m - twin)^2 / sum s^2 / N is about 1 (relative spread ~ sqrt(2 / pixels)); a bias b adds
-// sum b^2 to the numerator. Also the mean signed error is within 4 standard errors of 0.
+// E[(m - twin)^2] = s^2 / N per pixel and channel, s^2 the frames' variance. So over all pixels
+// and channels sum (m - twin)^2 / sum s^2 / N is about 1 (relative spread ~ sqrt(2 / pixels)); a
+// bias b adds sum b^2 to the numerator. Also each channel's mean signed error is within 4 of its
+// standard errors (sqrt(sum s^2 / N) / pixels) of 0.
 TEST_F(Stf, MeanOfFramesIsTheTwin) {
   const int w = 64, h = 36, frames = 256;
   ASSERT_NO_FATAL_FAILURE(open("scenes/plane.toml", w, h));
@@ -162,29 +165,35 @@ TEST_F(Stf, MeanOfFramesIsTheTwin) {
         sum2[i] += v * v;
       }
     }
-    double squared = 0.0, expected = 0.0, signedSum = 0.0;
+    glm::dvec3 squared(0.0), expected(0.0), signedSum(0.0);
     for (size_t i = 0; i < sum.size(); ++i) {
       glm::dvec3 mean = sum[i] / double(frames);
       glm::dvec3 variance = (sum2[i] - double(frames) * mean * mean) / double(frames - 1);
       glm::dvec3 d = mean - glm::dvec3(twin.pixels[i]);
-      squared += glm::dot(d, d);
-      expected += (variance.x + variance.y + variance.z) / frames;
-      signedSum += d.x + d.y + d.z;
+      squared += d * d;
+      expected += variance / double(frames);
+      signedSum += d;
     }
-    ASSERT_GT(expected, 0.0) << filter << ": no pixel has any noise";
-    double ratio = squared / expected;
-    double standardError = std::sqrt(expected);
-    std::printf("%s: sum (mean - twin)^2 / sum var/N = %.3f, mean signed error %.2e (standard error %.2e)\n",
-                filter, ratio, signedSum / (3.0 * sum.size()), standardError / (3.0 * sum.size()));
+    double total = squared.x + squared.y + squared.z, totalExpected = expected.x + expected.y + expected.z;
+    ASSERT_GT(totalExpected, 0.0) << filter << ": no pixel has any noise";
+    double ratio = total / totalExpected;
+    std::printf("%s, %d frames: sum (mean - twin)^2 / sum var/N = %.3f\n", filter, frames, ratio);
     EXPECT_GT(ratio, 0.8) << filter;
     EXPECT_LT(ratio, 1.25) << filter << ": the mean is further from the twin than its variance explains (biased)";
-    EXPECT_LT(std::abs(signedSum), 4.0 * standardError + 1e-6) << filter;
+    for (int c = 0; c < 3; ++c) {
+      double standardError = std::sqrt(expected[c]);
+      std::printf("  channel %d: mean signed error %.2e, standard error %.2e\n", c, signedSum[c] / double(sum.size()),
+                  standardError / double(sum.size()));
+      EXPECT_LT(std::abs(signedSum[c]), 4.0 * standardError + 1e-6) << filter << " channel " << c;
+    }
   }
 }
 
 // The error against the twin after N frames falls with N for every noise kind; white noise's as
-// 1 / sqrt(N) (64 frames: 1/4 of 4 frames', within 20 %); R2's and blue's faster: at 64 frames at
-// least 3 dB (RMSE / sqrt 2) below white's.
+// 1 / sqrt(N) (64 frames: 1/4 of 4 frames', within 20 %); R2's and blue's (a low-discrepancy
+// sequence over frames of the one number stf.glsl draws) about as 1 / N: from 16 to 64 frames by
+// more than 1 / sqrt(N)'s factor 2 (below 0.4), and at 64 frames at least 6 dB (RMSE / 2) below
+// white's.
 TEST_F(Stf, ErrorFallsWithFrames) {
   ASSERT_NO_FATAL_FAILURE(open("scenes/plane.toml", 96, 54));
   ImageF twin = run("trilinear").color;
@@ -203,8 +212,11 @@ TEST_F(Stf, ErrorFallsWithFrames) {
   }
   const std::vector<double>& white = errors[tf::kNoiseWhite];
   EXPECT_NEAR(white[3] / white[1], 0.25, 0.05);
-  EXPECT_LT(errors[tf::kNoiseR2][3], white[3] / std::sqrt(2.0));
-  EXPECT_LT(errors[tf::kNoiseBlue][3], white[3] / std::sqrt(2.0));
+  for (int noise : {tf::kNoiseR2, tf::kNoiseBlue}) {
+    const std::vector<double>& e = errors[noise];
+    EXPECT_LT(e[3] / e[2], 0.4) << "noise " << noise;
+    EXPECT_LT(e[3], white[3] / 2.0) << "noise " << noise;
+  }
 }
 
 // render's accumulation (gpu/render.h renderAccumulated): the mean of frames F..F+N-1 is the

@@ -14,13 +14,14 @@ layout(location = 0) out vec4 outColor;
 void main() {
   vec2 dx = dFdx(uv), dy = dFdy(uv);
   uvec2 pixel = uvec2(gl_FragCoord.xy);
-  vec4 u = tf_noise(frame.kind, blueTile, pixel, frame.index, 3);
+  float u = tf_noise(frame.kind, blueTile, pixel, frame.index, 1).x;
   float lambda = tf_lod(dx, dy, vec2(textureSize(tex, 0)));
-  vec4 c = tf_stf_trilinear(tex, uv, dx, dy, TF_WRAP_REPEAT, u.xyz)
-         + tf_stf_trilinear_lambda(tex, uv, lambda, TF_WRAP_CLAMP, u.xyz)
-         + tf_stf_bilinear(tex, uv, 0, TF_WRAP_MIRROR, tf_noise_white(pixel, frame.index).xy)
-         + tf_stf_bilinear(tex, uv, 1, TF_WRAP_REPEAT, tf_noise_r2(pixel, frame.index, 2).xy)
+  vec4 c = tf_stf_trilinear(tex, uv, dx, dy, TF_WRAP_REPEAT, u)
+         + tf_stf_trilinear_lambda(tex, uv, lambda, TF_WRAP_CLAMP, u)
+         + tf_stf_bilinear(tex, uv, 0, TF_WRAP_MIRROR, tf_noise_white(pixel, frame.index).x)
+         + tf_stf_bilinear(tex, uv, 1, TF_WRAP_REPEAT, tf_noise_r2(pixel, frame.index, 2).y)
          + tf_noise_blue(blueTile, pixel, frame.index, 4)
          + vec4(tf_noise_unit(uvec4(tf_pcg3d(uvec3(pixel, frame.index)), 0u)));
-  outColor = c + vec4(float(tf_stf_level(lambda, textureQueryLevels(tex), u.z)));
+  float v = u;
+  outColor = c + vec4(float(tf_stf_level(lambda, textureQueryLevels(tex), v)) + tf_stf_choose(0.5, v));
 }

@@ -2,9 +2,10 @@
 // up to four numbers in [0, 1) per pixel and frame, of three kinds.
 //   white  an integer hash of (pixel, frame, dimension): independent everywhere. Error of an
 //          average over N frames falls as 1 / sqrt(N).
-//   r2     Roberts' R_d low-discrepancy sequence over frames (d = the numbers a filter draws: R2
-//          for two), started at a hashed offset per pixel (a Cranley-Patterson rotation). Error
-//          falls about as 1 / N; neighbouring pixels are independent (white in space).
+//   r2     Roberts' R_d low-discrepancy sequence over frames (d = the numbers a filter draws: R1,
+//          the golden ratio sequence, for one; R2 for two), started at a hashed offset per pixel
+//          (a Cranley-Patterson rotation). The error of a step function of one number falls as
+//          about 1 / N; neighbouring pixels are independent (white in space).
 //   blue   the same sequence over frames, started at a blue-noise tile's value per pixel (one
 //          tile per dimension: the RGBA channels of `tile`), so each frame is blue noise in space
 //          (its error has little low-frequency energy) and each pixel still an R_d sequence in
