@@ -1,35 +1,34 @@
-// texfilter/stf.glsl — stochastic texture filtering: instead of weighting several texels, read ONE
-// texel per pixel, chosen at random with probability equal to its filter weight. The expected
-// value is the deterministic filter; the noise is averaged away over frames (temporal
-// accumulation, TAA) or over samples. Random numbers: texfilter/noise.glsl.
+// texfilter/stf.glsl: stochastic texture filtering: one texel per pixel, drawn with its weight.
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
-// use: float tf_stf_choose(float p, inout float u)                                // 1 with probability p
-// use: vec4  tf_stf_bilinear(sampler2D t, vec2 uv, int level, int wrap, float u)    // 1 texel
-// use: int   tf_stf_level(float lambda, int level_count, inout float u)              // level pick
-// use: vec4  tf_stf_trilinear_lambda(sampler2D t, vec2 uv, float lambda, int wrap, float u)
-// use: vec4  tf_stf_trilinear(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap, float u)
+// Instead of weighting 4 (bilinear) or 8 (trilinear) texels, read ONE, chosen at random with
+// probability equal to its filter weight: the expected value is the deterministic filter, the
+// error is noise that a temporal accumulation (TAA, a mean of frames) averages away. The random
+// number u comes from texfilter/noise.glsl.
 //
-// uv normalized; level a valid level of t; wrap TF_WRAP_* (texfilter/bilinear.glsl); lambda the
-// level of detail (texfilter/lod.glsl, bias added); u ONE number in [0, 1) per pixel and frame
-// (white, R_d or blue noise: tf_noise(..., 1).x of texfilter/noise.glsl).
+// use: float tf_stf_choose(float p, inout float u)                  // 1.0 with probability p
+// use: vec4 tf_stf_bilinear(sampler2D t, vec2 uv, int level, int wrap, float u)  // 1 texel
+// use: int tf_stf_level(float lambda, int level_count, inout float u)
+// use: vec4 tf_stf_trilinear_lambda(sampler2D t, vec2 uv, float lambda, int wrap, float u)
+// use: vec4 tf_stf_trilinear(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy, int wrap, float u)
 //
-// One number is enough: each decision (a level, then a texel column, then a row) takes the next
-// piece of u by inverse-CDF sampling with remapping (pbrt-v4, M. Pharr, W. Jakob, G. Humphreys,
-// "Physically Based Rendering", 4th ed., SampleDiscrete's remapped sample): pick 1 if u < p and
-// rescale u to [0, 1) within the piece chosen (u / p, or (u - p) / (1 - p)). The texel is then the
-// inverse CDF of u over the filter's 4 or 8 weights, so a low-discrepancy u over frames (R1: the
-// golden ratio sequence) averages the texels with an error of about 1 / N, not the ~ N^-2/3 of
-// three separate numbers.
+// u: ONE number in [0, 1) per pixel and frame (tf_noise(..., 1).x). Each decision (a level, then
+// a column, then a row) takes it by inverse-CDF sampling with remapping (tf_stf_choose), so the
+// texel is the inverse CDF of u over the 4 or 8 weights and a low-discrepancy u over frames
+// averages them with an error of about 1 / N. lambda: D with any bias; wrap: TF_WRAP_*.
 //
-// Formulas (M. Pharr, B. Wronski, M. Salvi, M. Fajardo, "Filtering After Shading With Stochastic
-// Texture Filtering", HPG 2024, sections 3 and 5; texel space as texfilter/bilinear.glsl):
-//   stf-bilinear: st = uv * size - 0.5 (texel centres at integers), i0 = floor(st), w = fract(st);
-//     per axis texel i0 + 1 with probability w (its bilinear weight), i0 otherwise; the axes are
-//     independent, so each of the four texels is drawn with exactly its bilinear weight.
-//   stf-trilinear: lambda <= 0: level 0; else d0 = floor(lambda), f = fract(lambda) (clamped to
-//     the chain), level d0 + 1 with probability f, else d0: each level with its trilinear blend
-//     weight; then stf-bilinear in that level.
-//   E[texel] = the deterministic filter (tf_bilinear, tf_trilinear_lambda): unbiased.
+// formula: choose: 1 if u < p, and u becomes u / p, else (u - p) / (1 - p). bilinear: st =
+//   uv * size - 0.5, i0 = floor(st), w = fract(st); per axis i0 + 1 with probability w (the
+//   bilinear weight), so each of the 4 texels is drawn with its weight. trilinear: lambda <= 0:
+//   level 0; else d0 + 1 with probability fract(lambda) (clamped to the chain), else d0; then
+//   bilinear there. E[texel] = tf_bilinear, tf_trilinear_lambda: unbiased.
+//
+// requires: GLSL 430, GLSL ES none (textureQueryLevels)
+//
+// cite: M. Pharr, B. Wronski, M. Salvi, M. Fajardo, "Filtering After Shading With Stochastic
+//   Texture Filtering" (HPG 2024); M. Pharr, W. Jakob, G. Humphreys, "Physically Based
+//   Rendering" 4th ed. (SampleDiscrete's remapped sample). More: docs/stochastic.md.
 #ifndef TF_STF_GLSL
 #define TF_STF_GLSL
 
