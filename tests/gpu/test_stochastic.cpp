@@ -40,7 +40,9 @@ protected:
   }
   void TearDown() override {
     destroyRenderer(renderer);
-    if (gpuTestDevice()) EXPECT_EQ(gpuTestDevice()->validationMessages - messagesBefore, 0) << "validation messages";
+    if (gpuTestDevice()) {
+      EXPECT_EQ(gpuTestDevice()->validationMessages - messagesBefore, 0) << "validation messages";
+    }
   }
   // Call as ASSERT_NO_FATAL_FAILURE(open(...)).
   void open(const std::string& scenePath, int w, int h) {

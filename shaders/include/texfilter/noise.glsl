@@ -8,7 +8,6 @@
 // number; about 1 / N). blue: the same sequence from a blue-noise tile's value per pixel, so every
 // frame is blue noise in space (the tile is the caller's: one dimension per RGBA channel).
 //
-// use: uvec3 tf_pcg3d(uvec3 v)                                       // 3 x 32-bit hash
 // use: vec4 tf_noise_unit(uvec4 bits)                                // top 24 bits / 2^24
 // use: vec4 tf_noise_sequence(uvec4 start, uint frame, int dims)     // R_dims from start
 // use: vec4 tf_noise_white(uvec2 pixel, uint frame)
@@ -19,7 +18,7 @@
 // pixel: integer pixel coordinates (uvec2(gl_FragCoord.xy)); frame: 0, 1, ...; tile: values in
 // [0, 1), read with texelFetch at pixel mod its size; components past dims are 0 (r2, blue).
 //
-// formula: pcg3d: v = v * 1664525 + 1013904223; v.x += v.y v.z; v.y += v.z v.x; v.z += v.x v.y;
+// formula: pcg3d (tf_pcg3d, uvec3 -> uvec3): v = v * 1664525 + 1013904223; v.x += v.y v.z; v.y += v.z v.x; v.z += v.x v.y;
 //   v ^= v >> 16; the three additions again (mod 2^32). R_d: phi_d the positive root of
 //   x^(d+1) = x + 1, alpha_i = phi_d^-i, x_n = fract(s + n alpha) in 0.32 fixed point (exact for
 //   every n); numbers in [0, 1) are the top 24 bits times 2^-24.
