@@ -11,7 +11,7 @@
 # It first runs the same tests unmutated: they must all pass, or the experiment means nothing.
 # use: tools/mutants.sh                      # every mutant (about 2 minutes each on lavapipe)
 # use: tools/mutants.sh lod-offset ...       # some (names are tools/mutants/<name>.patch)
-# use: MUTANT_TESTS='-L reference' tools/mutants.sh   # other ctest selection (default below)
+# use: MUTANT_TESTS='-L gpu -E viewer' tools/mutants.sh   # another ctest selection (default below)
 # Prints one line per mutant, "<name>: <failing tests>" (or "SURVIVED"), and exits 1 when any
 # mutant survives or the unmutated run fails.
 set -euo pipefail
@@ -20,9 +20,11 @@ root=$PWD
 tools/build.sh >/dev/null
 source tools/env.sh
 export TEXFILTER_VALIDATION=1
-# Every GPU test but the viewer (Xvfb screenshots) and the CLI's exit codes: neither samples a
-# texture in a way that a formula change could move.
-selection=(${MUTANT_TESTS:--L gpu -E viewer|gpu.cli})
+# The tests that compare a filter with a known answer: CPU references, the ray-cast truth, probes,
+# twins, spec bounds, quality. Left out for time (about 7 minutes more per mutant on lavapipe):
+# the image cases (they skip without ref/), the NaN/Inf sweeps (hw-scenes, all-scenes,
+# degenerate), determinism, stochastic, the CLI, sequence and the viewer.
+selection=(${MUTANT_TESTS:--L reference|truth|probe|twin|bounds|quality})
 
 names=("$@")
 if [[ ${#names[@]} -eq 0 ]]; then
