@@ -17,6 +17,7 @@ gtest_discover_tests(texfilter_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 include(${CMAKE_CURRENT_SOURCE_DIR}/snippets/snippets.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/lint/lint.cmake)

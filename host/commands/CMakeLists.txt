@@ -3,6 +3,7 @@
 add_library(texfilter_commands STATIC
   cli.cpp
   compare.cpp
+  compare_page.cpp
   bench.cpp
 )
 target_link_libraries(texfilter_commands PUBLIC texfilter_gpu)

@@ -2,6 +2,7 @@
 // staging folder beside DIR and moves the files in at the end: a failure leaves nothing half-written.
 #include "commands/compare.h"
 
+#include "commands/compare_page.h"
 #include "gpu/filters.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
@@ -129,6 +130,13 @@ static bool writeOutputs(const std::string& staging, const RenderOutput& referen
   return writeImage(sheet, staging + "/sheet.png", error);
 }
 
+/// The texture memory a filter reads: level 0 only, the mip chain, or the ripmap's atlas.
+static size_t textureBytesRead(const FilterInfo& f, const Renderer& renderer) {
+  if (f.shaderId == tf::kFilterRipmap) return renderer.ripmapBytes;
+  bool level0 = f.sampler.levelZeroOnly || f.shaderId == tf::kFilterNearest || f.shaderId == tf::kFilterBilinear;
+  return level0 ? renderer.level0Bytes : renderer.textureBytes;
+}
+
 static json reportJson(const Scene& scene, const Renderer& renderer, const CompareCommand& c,
                        const std::vector<FilterResult>& results, double referenceMs, double wallSeconds) {
   json filters = json::array();
@@ -142,6 +150,7 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
       entry["vs_twin"] = nullptr;
     }
     entry["texels_per_pixel"] = r.texelsPerPixel >= 0.0 ? json(r.texelsPerPixel) : json(nullptr);
+    entry["texture_bytes"] = r.filter->debug ? json(nullptr) : json(textureBytesRead(*r.filter, renderer));
     filters.push_back(entry);
   }
   const RenderSettings& s = c.common.settings;
@@ -268,7 +277,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
     double wall = secondsSince(start);
     json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
     if (!writeOutputs(staging, reference, results, error) || !writeReport(staging + "/report.json", report, error) ||
-        !publish(staging, c.outDir, error))
+        !writeComparePage(staging, report, error) || !publish(staging, c.outDir, error))
       code = fail(kExitFailure);
     else if (!c.quiet)
       std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",

@@ -10,7 +10,21 @@ add_library(texfilter_core STATIC
   reference_ewa.cpp
   metrics.cpp
   sheet.cpp
+  report_page.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
+# The HTML report's own CSS and JavaScript, readable in host/core/report/, carried in the binary
+# (a page must work from file:// with nothing to fetch).
+set(report_assets ${CMAKE_CURRENT_SOURCE_DIR}/report/page.css ${CMAKE_CURRENT_SOURCE_DIR}/report/page.js)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+          -DNAMES=kReportPageCss,kReportPageJs
+          -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/report/page.css,${CMAKE_CURRENT_SOURCE_DIR}/report/page.js
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${report_assets} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "embedding the report page's CSS and JavaScript"
+  VERBATIM)
 # Includes name their layer: #include "core/scene.h", "gpu/render.h"; shared.h is shaders/'s.
 target_include_directories(texfilter_core PUBLIC ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(texfilter_core PUBLIC glm::glm PkgConfig::OIIO PkgConfig::TOMLPP nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 # one CTest test per case, found by globbing at configure time (re-globbed when a case folder is
 # added: CONFIGURE_DEPENDS). Labels: "gpu", "render" and the case's class from its `label = "..."`
 # line (image, probe, twin). See docs/testing.md. Included by tests/CMakeLists.txt after gpu.cmake.
-add_executable(texfilter_render_case ${CMAKE_CURRENT_LIST_DIR}/runner.cpp)
+add_executable(texfilter_render_case ${CMAKE_CURRENT_LIST_DIR}/runner.cpp ${CMAKE_CURRENT_LIST_DIR}/failure_page.cpp)
 target_link_libraries(texfilter_render_case PRIVATE texfilter_testkit texfilter_gpu)
 target_compile_definitions(texfilter_render_case PRIVATE TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

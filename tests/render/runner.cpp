@@ -12,7 +12,8 @@
 //    only when ref/DRIVER matches the current driver (driverIdentity), otherwise it says so and the
 //    case exits 77 (CTest SKIP_RETURN_CODE) after the other checks passed.
 // On an image failure it writes <out>/<filter>.actual.exr/.png, .diff.png (4 x |a - b|) and
-// .heat.png (error heat map) and prints their paths and the metrics.
+// .heat.png (error heat map) and prints their paths and the metrics; a failing case also gets
+// <out>/index.html (failure_page.h: those images to flip between, the thresholds, every FAIL line).
 // --update rewrites ref/<filter>.exr (linear half RGB, zip) and ref/DRIVER, and prints which
 // references changed. Exit: 0 pass, 1 fail, 2 bad case file, 77 skipped (driver or no device).
 #include "gpu/device.h"
@@ -25,6 +26,7 @@
 #include "shared.h"
 #include "testkit.h"
 #include "core/textures.h"
+#include "failure_page.h"
 
 #include <OpenImageIO/imageio.h>
 #include <toml++/toml.h>
@@ -295,11 +297,13 @@ struct Runner {
   std::map<std::string, RenderOutput> cache;
   int failures = 0;
   int validationSeen = 0;
+  FailedCase failed; // for the failure page
 
   void fail(const char* fmt, const std::string& a, const std::string& b = "") {
-    std::printf("FAIL ");
-    std::printf(fmt, a.c_str(), b.c_str());
-    std::printf("\n");
+    char message[1024];
+    std::snprintf(message, sizeof message, fmt, a.c_str(), b.c_str());
+    std::printf("FAIL %s\n", message);
+    failed.messages.push_back(message);
     ++failures;
   }
 
@@ -466,6 +470,8 @@ struct Runner {
       if (writeImage(image, path, error)) std::printf("     wrote %s\n", path.c_str());
       else std::printf("     cannot write %s: %s\n", path.c_str(), error.c_str());
     }
+    failed.images.push_back({name, d, tol, m, name + ".actual.exr", name + ".ref.png", name + ".actual.png", name + ".diff.png",
+                             name + ".heat.png"});
   }
 };
 
@@ -559,6 +565,12 @@ int main(int argc, char** argv) {
     ++r.failures;
   }
   if (r.failures) {
+    r.failed.name = r.spec.name;
+    r.failed.description = r.spec.description;
+    r.failed.device = driver;
+    r.failed.referenceDriver = imagesHere ? (fs::exists(driverFile) ? readText(driverFile) : "(no ref/DRIVER)") : "(no image comparisons)";
+    if (writeFailurePage(outDir, r.failed, error)) std::printf("     report: %s\n", (fs::path(outDir) / "index.html").c_str());
+    else std::printf("     cannot write the report page: %s\n", error.c_str());
     std::printf("case %s: FAILED (%d failure(s)); outputs in %s\n", r.spec.name.c_str(), r.failures, outDir.c_str());
     return kExitFailure;
   }
