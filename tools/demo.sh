@@ -11,4 +11,5 @@ name="$(basename "$scene" .toml)"
 device=()
 if [[ -n "${TEXFILTER_DEVICE:-}" ]]; then device=(--device "$TEXFILTER_DEVICE"); fi
 build/texfilter "${device[@]}" compare --scene "$scene" --out "out/$name" --filters all
-echo "demo: wrote out/$name (open out/$name/sheet.png)" >&2
+echo "demo: wrote out/$name; open the report in a browser (it works from the file system, no network):" >&2
+echo "$(pwd)/out/$name/index.html"

@@ -5,7 +5,7 @@ browser reads JSON messages from fd 3 and writes them to fd 4, each ended by a N
 is no port and no websocket. Used by the report page's browser test (tests/report/) and to take
 screenshots of a page:
 
-  python3 tools/headless.py screenshot PAGE.html OUT.png [--size 1600x1000] [--keys "s ArrowDown"]
+  python3 tools/headless.py screenshot PAGE.html[#ENTRY] OUT.png [--size 1600x1000] [--keys "s ArrowDown"]
 
 Chromium is $CHROMIUM, else `chromium` on PATH. It runs with a fresh profile in a temporary
 folder and with every background service off (this machine has no network: without these flags
@@ -294,7 +294,8 @@ def main():
     width, height = (int(v) for v in args.size.split("x"))
     try:
         with Browser(width, height) as browser:
-            browser.open("file://" + os.path.abspath(args.page))
+            path, hash_sign, fragment = args.page.partition("#")
+            browser.open("file://" + os.path.abspath(path) + hash_sign + fragment)
             browser.wait_for("Array.from(document.images).every((i) => i.complete)", what="the images to load")
             for key in args.keys.split():
                 browser.key(key)

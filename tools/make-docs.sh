@@ -14,6 +14,8 @@ mkdir -p "$work" docs
 # The main job: compare every filter on the default scene; its sheet and results table.
 $tf compare --scene scenes/plane.toml --out "$work/plane" --filters all,debug-lod,debug-aniso,debug-cost --quiet
 python3 tools/results-table.py "$work/plane/report.json" --replace README.md
+# Its report page (docs/report.md) in headless Chromium: hw-trilinear split against the truth at 2x.
+python3 tools/headless.py screenshot "$work/plane/index.html#hw-trilinear" docs/plane-report.png --size 1400x740 --keys "s + +"
 # The README's picture: the same comparison for the filters that tell the story (a small file).
 $tf compare --scene scenes/plane.toml --out "$work/plane-key" --filters hw-nearest,hw-trilinear,hw-aniso16,trilinear,ripmap,ewa,ewa-approx --quiet
 oiiotool "$work/plane-key/sheet.png" --fit 900x0 -o docs/plane-sheet.png

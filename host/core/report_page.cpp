@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -53,13 +54,16 @@ json imageJson(const ReportImage& i) {
   return {{"file", i.file}, {"subject", i.subject}, {"layer", i.layer}, {"key", i.key}, {"caption", i.caption}};
 }
 
-/// Every image and file named must be a regular file under dir; returns the first that is not.
+/// Every image and file named must be a regular file inside dir (a relative path without ".."):
+/// the folder is the page's whole world. Returns the first that is not.
 bool checkFiles(const fs::path& dir, const ReportPage& page, std::string& missing) {
   std::vector<std::string> names = page.files;
   for (const ReportImage& image : page.images) names.push_back(image.file);
   for (const std::string& name : names) {
+    fs::path path(name);
+    bool inside = !name.empty() && path.is_relative() && std::find(path.begin(), path.end(), "..") == path.end();
     std::error_code ec;
-    if (name.empty() || fs::path(name).is_absolute() || !fs::is_regular_file(dir / name, ec)) {
+    if (!inside || !fs::is_regular_file(dir / path, ec)) {
       missing = name;
       return false;
     }
@@ -98,7 +102,7 @@ bool writeReportPage(const std::string& path, const ReportPage& page, std::strin
   const fs::path target(path);
   std::string missing;
   if (!checkFiles(target.parent_path(), page, missing)) {
-    error = path + ": the page names '" + missing + "', which is not a file in " + target.parent_path().string();
+    error = path + ": the page names '" + missing + "', which is not a file inside " + target.parent_path().string();
     return false;
   }
   if (!page.rowsKey.empty() && !(page.data.contains(page.rowsKey) && page.data[page.rowsKey].is_array())) {

@@ -12,7 +12,8 @@
      should (<filter>.png, supersample.png, <twin>.png, <filter>.err.png), loaded (naturalWidth
      > 0, the file's size); a layer the filter lacks has its button disabled;
    - the flip changes the pixels on screen; "+" doubles the drawn size, image-rendering is
-     pixelated; "s" shows the split, and dragging the slider moves the clip and changes pixels;
+     pixelated (and smooth below 1x); dragging pans, the wheel zooms around the cursor; "s" shows the split, and dragging the slider moves the
+     clip and changes pixels;
    - every figure loaded; the file list links every file compare wrote;
    - a screenshot of the page is not blank (DIR/compare-page.png).
 2. An image-diff case that must fail (its reference is another filter's render, made by the
@@ -134,12 +135,35 @@ def check_viewer(browser):
     changed = sum(a != b for a, b in zip(before, heat)) / len(before)
     check(changed > 0.05, "flip ewa -> heat map changes %.1f%% of the viewport's bytes" % (100 * changed))
     browser.key("f")
+    browser.key("z")
     width = browser.evaluate("document.getElementById('viewer-base').getBoundingClientRect().width")
     browser.key("+")
     zoomed = browser.evaluate("document.getElementById('viewer-base').getBoundingClientRect().width")
     rendering = browser.evaluate("getComputedStyle(document.getElementById('viewer-base')).imageRendering")
     check(abs(zoomed - 2 * width) < 0.5 and rendering == "pixelated",
           "'+' zooms %.0f -> %.0f px wide, image-rendering %s" % (width, zoomed, rendering))
+    r = browser.rect("#viewport")
+    cx, cy = r["x"] + r["width"] / 2, r["y"] + r["height"] / 2
+    box = "(() => { const b = document.getElementById('viewer-base').getBoundingClientRect(); return [b.x, b.y, b.width]; })()"
+    x0, y0, w0 = browser.evaluate(box)
+    browser.drag(cx, cy, cx - 120, cy - 40)
+    x1, y1, _ = browser.evaluate(box)
+    check(abs(x1 - x0 + 120) < 1 and abs(y1 - y0 + 40) < 1, "dragging pans the image by (%.0f, %.0f)" % (x1 - x0, y1 - y0))
+    browser.call("Input.dispatchMouseEvent", {"type": "mouseWheel", "x": cx, "y": cy, "deltaX": 0, "deltaY": -200})
+    x2, _, w2 = browser.evaluate(box)
+    # zoom around the cursor: the image point under it stays put
+    u0, u2 = (cx - x1) / w0, (cx - x2) / w2
+    check(abs(w2 - 2 * w0) < 1 and abs(u2 - u0) < 1e-3, "the wheel zooms %.0f -> %.0f px around the cursor" % (w0, w2))
+    state = "[document.getElementById('zoom-text').textContent," \
+            " getComputedStyle(document.getElementById('viewer-base')).imageRendering]"
+    steps = []
+    for _ in range(8):  # 24x -> 12x -> 6x -> 3x -> 2x (whole factors) -> 1x -> 0.5x
+        browser.key("-")
+        steps.append(browser.evaluate(state))
+        if steps[-1][0] == "0.500× (smoothed)":
+            break
+    check(steps[-1] == ["0.500× (smoothed)", "auto"] and steps[-2] == ["1×", "pixelated"],
+          "'-' down to 0.5x: pixelated at 1x, smooth below (%s)" % ", ".join("%s %s" % tuple(z) for z in steps))
     browser.key("z")
     plain = viewport_pixels(browser)
     browser.key("s")

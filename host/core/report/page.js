@@ -90,14 +90,14 @@
       headRow.append(th);
     });
     table.body = el("tbody");
+    const cells = rows.map((row) => page.columns.map((column) => cell(row, column)));
+    // A column with any text in it is aligned left, numbers right.
+    const text = page.columns.map((_, i) => cells.some((rowCells) => !rowCells[i].numeric));
+    text.forEach((isText, i) => isText && table.heads[i].classList.add("text"));
     rows.forEach((row, index) => {
-      const tr = el("tr", { "data-name": String(row[page.row_name]), onclick: () => selectSubjectByName(tr.dataset.name) });
-      page.columns.forEach((column, i) => {
-        const c = cell(row, column);
-        tr.append(el("td", c.numeric ? {} : { class: "text" }, c.text));
-        if (!c.numeric) table.heads[i].classList.add("text"); // a text column is aligned left
-      });
-      tr.dataset.index = index;
+      const tr = el("tr", { "data-name": String(row[page.row_name]), "data-index": index,
+        onclick: () => selectSubjectByName(tr.dataset.name) });
+      cells[index].forEach((c, i) => tr.append(el("td", text[i] ? { class: "text" } : {}, c.text)));
       table.body.append(tr);
     });
     return el("table", { class: "metrics", id: "metrics" }, el("thead", {}, headRow), table.body);
@@ -186,8 +186,8 @@
     const toolbar = el("div", { class: "toolbar" }, d.entry, d.layers,
       el("span", { class: "group" }, d.splitToggle, d.against, d.slider),
       el("span", { class: "group" },
-        el("button", { type: "button", onclick: () => zoomBy(0.5) }, "−"),
-        el("button", { type: "button", onclick: () => zoomBy(2) }, "+"),
+        el("button", { type: "button", onclick: () => zoomStep(0.5) }, "−"),
+        el("button", { type: "button", onclick: () => zoomStep(2) }, "+"),
         el("button", { type: "button", onclick: () => setZoom(1) }, "1:1"),
         el("button", { type: "button", onclick: fit }, "fit ", el("kbd", {}, "z")),
         d.zoomText));
@@ -242,7 +242,10 @@
     d.stage.style.width = view.width + "px";
     d.stage.style.height = view.height + "px";
     d.stage.style.transform = "translate(" + view.x + "px, " + view.y + "px) scale(" + view.zoom + ")";
-    d.zoomText.textContent = (view.zoom >= 1 ? view.zoom.toFixed(view.zoom % 1 ? 2 : 0) : view.zoom.toFixed(3)) + "×";
+    // Reduced, pixels as blocks would be nearest-neighbour sampling: aliasing that the image does
+    // not have. Below 1x the browser's smooth downscale is used instead.
+    d.stage.classList.toggle("reduced", view.zoom < 1);
+    d.zoomText.textContent = view.zoom >= 1 ? view.zoom.toFixed(view.zoom % 1 ? 2 : 0) + "×" : view.zoom.toFixed(3) + "× (smoothed)";
     for (const tr of table.body ? table.body.children : [])
       tr.classList.toggle("selected", tr.dataset.name === subjects[view.subject].name);
   }
@@ -298,6 +301,11 @@
   function zoomBy(factor, cx, cy) {
     setZoom(view.zoom * factor, cx, cy);
   }
+  // Keys and buttons: doubling / halving, on whole factors once enlarged (even blocks).
+  function zoomStep(factor) {
+    const zoom = view.zoom * factor;
+    setZoom(zoom >= 1 ? Math.round(zoom) : zoom);
+  }
   // The whole image in the viewport, at a whole zoom factor when it is enlarged (even blocks).
   function fit() {
     const rect = view.dom.viewport.getBoundingClientRect();
@@ -343,8 +351,8 @@
     else if (key >= "1" && key <= "9" && Number(key) <= layerNames.length) showLayer(layerNames[Number(key) - 1]);
     else if (key === "ArrowDown" || key === "j") stepSubject(1);
     else if (key === "ArrowUp" || key === "k") stepSubject(-1);
-    else if (key === "+" || key === "=") zoomBy(2);
-    else if (key === "-") zoomBy(0.5);
+    else if (key === "+" || key === "=") zoomStep(2);
+    else if (key === "-") zoomStep(0.5);
     else if (key === "z") fit();
     else if (key === "s") setSplit(!view.split);
     else return;
@@ -379,6 +387,10 @@
   if (subjects.length) {
     document.addEventListener("keydown", onKey);
     window.addEventListener("resize", fit);
+    // index.html#NAME opens with the entry NAME shown (a link to one filter's images).
+    const fromHash = () => selectSubjectByName(decodeURIComponent(location.hash.slice(1)));
+    window.addEventListener("hashchange", fromHash);
     render();
+    fromHash();
   }
 })();
