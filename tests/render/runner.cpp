@@ -502,6 +502,8 @@ int main(int argc, char** argv) {
   }
   if (outDir.empty()) outDir = (fs::temp_directory_path() / "texfilter-render" / r.spec.name).string();
   fs::create_directories(outDir);
+  std::error_code ec;
+  fs::remove(fs::path(outDir) / "index.html", ec); // an earlier failure's page: not this run's
   std::printf("case %s: %s\n", r.spec.name.c_str(), r.spec.description.c_str());
 
   fs::path scenePath = fs::path(TEXFILTER_SOURCE_DIR) / r.spec.scene;

@@ -16,8 +16,9 @@
      clip and changes pixels;
    - every figure loaded; the file list links every file compare wrote;
    - a screenshot of the page is not blank (DIR/compare-page.png).
-2. An image-diff case that must fail (its reference is another filter's render, made by the
-   runner's --update for this driver): the runner exits 1 and prints the path of its page,
+2. An image-diff case made by the runner's --update for this driver passes and leaves no page
+   (a stale one is removed); with its reference renamed to another filter's it must fail: the
+   runner exits 1 and prints the path of its page,
    whose table has the failing filter with the threshold that failed, and whose four layers
    (a, e, d, h) load.
 Exit 0 pass, 1 fail, 77 skip (no chromium, or no Vulkan device).
@@ -254,6 +255,12 @@ def test_failing_case(args):
     if not check(update.returncode == 0, "runner --update makes the reference (exit %d)" % update.returncode):
         print(update.stdout + update.stderr)
         return
+    # A passing run removes an earlier failure's page (which would otherwise be mistaken for its own).
+    with open(os.path.join(out, "index.html"), "w") as f:
+        f.write("stale")
+    passing = subprocess.run([args.render_case, case, "--out", out], capture_output=True, text=True)
+    check(passing.returncode == 0 and not os.path.exists(os.path.join(out, "index.html")),
+          "a passing case (exit %d) leaves no page" % passing.returncode)
     os.rename(os.path.join(case, "ref", "hw-nearest.exr"), os.path.join(case, "ref", "hw-trilinear.exr"))
     write_case(case, "hw-trilinear")
     run = subprocess.run([args.render_case, case, "--out", out], capture_output=True, text=True)
