@@ -146,7 +146,7 @@
     return subjects[view.subject].layers[view.layer];
   }
   function imageLabel(image) {
-    return image.subject + " · " + image.layer;
+    return image.subject + " · " + image.layer + " (" + image.file + ")";
   }
   // The split's other side: "layer:NAME" (that layer of the entry shown) or "image:N" (page.images[N]).
   function againstImage() {
