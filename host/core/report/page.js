@@ -145,8 +145,8 @@
   function currentImage() {
     return subjects[view.subject].layers[view.layer];
   }
-  function imageLabel(image) {
-    return image.subject + " · " + image.layer + " (" + image.file + ")";
+  function imageLabel(image, withFile) {
+    return image.subject + " · " + image.layer + (withFile ? " (" + image.file + ")" : "");
   }
   // The split's other side: "layer:NAME" (that layer of the entry shown) or "image:N" (page.images[N]).
   function againstImage() {
@@ -218,7 +218,7 @@
     const image = currentImage();
     const url = fileUrl(image.file);
     if (d.base.getAttribute("src") !== url) d.base.setAttribute("src", url);
-    d.leftLabel.textContent = imageLabel(image);
+    d.leftLabel.textContent = imageLabel(image, true);
     d.caption.textContent = image.caption;
     d.entry.value = view.subject;
     d.layerButtons.forEach((button) => {
@@ -237,7 +237,7 @@
       d.line.style.left = view.x + (view.splitPosition / 100) * view.width * view.zoom - 1 + "px";
       d.line.style.top = Math.max(0, view.y) + "px";
       d.line.style.height = Math.max(0, view.height * view.zoom + Math.min(0, view.y)) + "px";
-      d.rightLabel.textContent = imageLabel(other);
+      d.rightLabel.textContent = imageLabel(other, true);
     }
     d.stage.style.width = view.width + "px";
     d.stage.style.height = view.height + "px";
