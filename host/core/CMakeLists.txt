@@ -10,6 +10,7 @@ add_library(texfilter_core STATIC
   reference_ewa.cpp
   metrics.cpp
   sheet.cpp
+  errors.cpp
   report_page.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
