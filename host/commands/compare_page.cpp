@@ -5,10 +5,8 @@
 #include "core/report_page.h"
 #include "gpu/filters.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <set>
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -83,18 +81,6 @@ bool writeComparePage(const std::string& dir, const json& report, std::string& e
   page.rowsKey = "filters";
   page.columns = compareColumns();
   for (const json& filter : report["filters"]) filterLayers(dir, filter, page.images);
-  std::set<std::string> shown;
-  for (const ReportImage& image : page.images) shown.insert(image.file);
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
-    std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file() || name[0] == '.' || name == "index.html") continue;
-    page.files.push_back(name);
-  }
-  std::sort(page.files.begin(), page.files.end());
-  for (const std::string& name : page.files) {
-    std::string ext = fs::path(name).extension().string();
-    if ((ext == ".png" || ext == ".gif" || ext == ".svg") && !shown.count(name))
-      page.images.push_back({name, "", "", "", name == "sheet.png" ? "the contact sheet (sheet.png)" : name});
-  }
+  addFolderFiles(page, dir, {{"sheet.png", "the contact sheet (sheet.png)"}});
   return writeReportPage((fs::path(dir) / "index.html").string(), page, error);
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <system_error>
 
 namespace fs = std::filesystem;
@@ -96,6 +97,25 @@ json reportPageJson(const ReportPage& page) {
   json layout = {{"title", page.title}, {"header", header},  {"notes", page.notes},   {"rows_key", page.rowsKey},
                  {"row_name", page.rowName}, {"columns", columns}, {"images", images}, {"files", page.files}};
   return {{"page", layout}, {"report", page.data}};
+}
+
+void addFolderFiles(ReportPage& page, const std::string& dir, const std::map<std::string, std::string>& captions) {
+  std::set<std::string> shown;
+  for (const ReportImage& image : page.images) shown.insert(image.file);
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name[0] != '.' && name != "index.html") names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    page.files.push_back(name);
+    std::string ext = fs::path(name).extension().string();
+    bool picture = ext == ".png" || ext == ".gif" || ext == ".jpg" || ext == ".svg";
+    if (!picture || shown.count(name)) continue;
+    auto caption = captions.find(name);
+    page.images.push_back({name, "", "", "", caption != captions.end() ? caption->second : name});
+  }
 }
 
 bool writeReportPage(const std::string& path, const ReportPage& page, std::string& error) {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +48,12 @@ struct ReportPage {
   std::vector<ReportImage> images;
   std::vector<std::string> files; // every file to link, relative to the page's folder
 };
+
+/// Links every file in `dir` (the page's folder) but hidden ones and index.html, in name order,
+/// and makes every picture among them (.png, .gif, .jpg, .svg) that no viewer entry of `page`
+/// shows a figure, captioned by captions[name] or else its name. A command lays out its viewer
+/// entries first, then calls this for the rest of its folder (the contact sheet, plots, GIFs).
+void addFolderFiles(ReportPage& page, const std::string& dir, const std::map<std::string, std::string>& captions = {});
 
 /// Writes `page` as one HTML file at `path` (a temporary name in the same folder, then renamed).
 /// Every image and file must exist relative to path's folder: a page that would show a broken

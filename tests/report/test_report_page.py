@@ -14,7 +14,8 @@
    - the flip changes the pixels on screen; "+" doubles the drawn size, image-rendering is
      pixelated (and smooth below 1x); dragging pans, the wheel zooms around the cursor; "s" shows the split, and dragging the slider moves the
      clip and changes pixels;
-   - every figure loaded; the file list links every file compare wrote;
+   - every figure loaded; the file list links every file compare wrote; the page names no
+     external URL and everything it loads or links is inside its folder;
    - a screenshot of the page is not blank (DIR/compare-page.png).
 2. An image-diff case made by the runner's --update for this driver passes and leaves no page
    (a stale one is removed); with its reference renamed to another filter's it must fail: the
@@ -194,6 +195,20 @@ def check_page_files(browser, out):
     check(sorted(links) == files, "the file list links all %d files" % len(files))
 
 
+def check_local_only(browser, html_path):
+    """Nothing outside the folder: no URL with a scheme in the file (a link the test never
+    follows would still need the network), and every src/href the page built resolves to file:
+    (or data:, the empty favicon) inside the page's folder."""
+    with open(html_path, encoding="utf-8") as f:
+        html = f.read()
+    external = sorted(set(re.findall(r"\b(?:https?|ftp|wss?):", html)))
+    check(not external, "index.html names no external URL%s" % (": " + ", ".join(external) if external else ""))
+    folder = "file://" + os.path.dirname(os.path.abspath(html_path)) + "/"
+    urls = browser.evaluate("Array.from(document.querySelectorAll('[src], [href]')).map((e) => e.src || e.href)")
+    outside = [u for u in urls if not (u.startswith(folder) or u.startswith("data:"))]
+    check(urls and not outside, "all %d src/href of the page are inside its folder%s" % (len(urls), "".join("\n     " + u for u in outside)))
+
+
 def check_problems(browser, what):
     check(not browser.problems, "%s: no console error, exception or failed load%s" %
           (what, "".join("\n     " + p for p in browser.problems)))
@@ -225,6 +240,7 @@ def test_compare(args):
         browser.wait_for("!!document.querySelector('#metrics tbody tr')", what="the table")
         check_rows(browser, report)
         check_page_files(browser, out)
+        check_local_only(browser, os.path.join(out, "index.html"))
         check_flips(browser, out, report, FILTERS)
         check_viewer(browser)
         check_sort(browser, report, "RMSE", lambda f: f["vs_reference"] and f["vs_reference"]["rmse"])

@@ -93,3 +93,20 @@ TEST(ReportPage, RefusesMissingFilesAndTables) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
   EXPECT_EQ(left, std::vector<std::string>{"a.png"}); // no temporary left behind
 }
+
+TEST(ReportPage, AddFolderFilesLinksEverythingAndFiguresTheUnshownPictures) {
+  fs::path dir = testTempDir("report-page-folder");
+  for (const char* name : {"a.png", "plot.png", "b.gif", "report.json", ".hidden.png", "index.html"})
+    std::ofstream(dir / name) << "x";
+  fs::create_directories(dir / "frames.png"); // a folder, even with a picture's name, is not linked
+  ReportPage page;
+  page.images = {{"a.png", "a", "filter", "f", "shown in the viewer"}};
+  addFolderFiles(page, dir.string(), {{"plot.png", "the plot"}});
+  EXPECT_EQ(page.files, (std::vector<std::string>{"a.png", "b.gif", "plot.png", "report.json"}));
+  ASSERT_EQ(page.images.size(), 3u); // a.png stays a layer only; b.gif and plot.png become figures
+  EXPECT_EQ(page.images[1].file, "b.gif");
+  EXPECT_EQ(page.images[1].subject, "");
+  EXPECT_EQ(page.images[1].caption, "b.gif");
+  EXPECT_EQ(page.images[2].file, "plot.png");
+  EXPECT_EQ(page.images[2].caption, "the plot");
+}
