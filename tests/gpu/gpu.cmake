@@ -28,7 +28,7 @@ foreach(name scene.vert aniso.frag)
 endforeach()
 add_custom_target(texfilter_test_shaders_cap8 DEPENDS ${texfilter_cap_spirv})
 
-add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp)
+add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp ${CMAKE_CURRENT_LIST_DIR}/test_sequence.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -46,6 +46,7 @@ set(texfilter_gpu_groups
   "gpu.determinism|Gpu.RendersAreBitIdentical|gpu,determinism"
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
+  "gpu.sequence|Sequence.*|gpu,cli"
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
   "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a
