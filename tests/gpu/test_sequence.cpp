@@ -138,6 +138,14 @@ TEST(Sequence, MovingPathReportFilesAndFrames) {
     EXPECT_NEAR(num(s["flicker"]), flickerSum / 3.0, 1e-12) << "flicker is the mean over frames 1..3";
     EXPECT_TRUE(fs::is_regular_file(dir / (name + ".gif")));
   }
+  // The metric tells shimmer from steadiness on a real render: hw-nearest point-samples the
+  // minified checks, so its pixels flip as the camera moves, while the filtered ones change little
+  // (measured on lavapipe at this size: 0.33 against 0.16 and 0.14; at 640x360, 0.040 against 0.010
+  // and 0.0065). Any driver's nearest sampler aliases so; the 1.5x margin leaves room for others.
+  const json& filters = report["filters"];
+  ASSERT_EQ(filters[0]["name"], "hw-nearest");
+  for (size_t i = 1; i < filters.size(); ++i)
+    EXPECT_GT(num(filters[0]["summary"]["flicker"]), 1.5 * num(filters[i]["summary"]["flicker"])) << filters[i]["name"];
 
   // One GIF per filter and one of the truth, a frame per path frame, none of them blank. Pixel
   // values of frames after the first are not compared: OpenImageIO 2.4's GIF reader composes the
@@ -199,6 +207,23 @@ TEST(Sequence, StillCameraHasNoFlicker) {
     EXPECT_EQ(num(f["frames"][2]["rmse"]), num(f["frames"][0]["rmse"])) << f["name"];
     EXPECT_GT(num(f["frames"][0]["rmse"]), 0.0) << f["name"];
   }
+}
+
+TEST(Sequence, StochasticFilterDrawsNewNoiseEveryFrame) {
+  // Still camera: whatever stf-trilinear's images change by is its noise, drawn for frame index
+  // --frame + t. Were the index the same every frame, its flicker would be 0 like its twin's
+  // (measured on lavapipe: 0.087 with blue noise, against exactly 0 for trilinear).
+  fs::path dir = freshDir("still-stochastic");
+  Command c = run("sequence --scene '" + source("scenes/plane.toml") + "' --out '" + dir.string() +
+                  "' --filters trilinear,stf-trilinear " + kSize + " --frames 4 --quiet");
+  ASSERT_EQ(c.code, 0) << c.output;
+  json report = readJson(dir / "report.json");
+  ASSERT_EQ(report["filters"].size(), 2u);
+  EXPECT_EQ(num(report["filters"][0]["summary"]["flicker"]), 0.0);
+  const json& stf = report["filters"][1];
+  EXPECT_EQ(stf["name"], "stf-trilinear");
+  EXPECT_GT(num(stf["summary"]["flicker"]), 0.02);
+  for (int t = 1; t < 4; ++t) EXPECT_GT(num(stf["frames"][t]["flicker"]), 0.0) << "frame " << t;
 }
 
 TEST(Sequence, WithoutMatplotlibWarnsAndKeepsTheNumbers) {
