@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev
   python3
   python3-matplotlib
+  chromium
 )
 
 missing=()
