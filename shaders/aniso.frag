@@ -75,8 +75,8 @@ vec4 runFilter(int filterId, vec2 uv, vec2 duvDx, vec2 duvDy, out int texels, ou
   if (filterId == kFilterEwaApprox) {
     return tf_ewa_approx(sceneTexture, uv, dx, dy, pc.maxAniso, texels, lod);
   }
-  if (filterId == kFilterStfBilinear || filterId == kFilterStfTrilinear) {
-    return harnessStochastic(filterId, uv, harnessManualLod(duvDx, duvDy), texels, lod);
+  if (filterId >= kFilterStfBilinear && filterId <= kFilterStfBicubic) {
+    return harnessStochastic(filterId, uv, duvDx, duvDy, harnessManualLod(duvDx, duvDy), texels, lod);
   }
   if (filterId == kFilterTrilinear) {
     lod = tf_lod(dx, dy, vec2(textureSize(sceneTexture, 0)));

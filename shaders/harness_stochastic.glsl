@@ -8,19 +8,25 @@
 #include "texfilter/noise.glsl"
 #include "texfilter/stf.glsl"
 
-// Numbers the filter draws per pixel (the R_d sequence's d): one for stf-bilinear and
-// stf-trilinear (texfilter/stf.glsl remaps it for each decision).
+// Numbers the filter draws per pixel (the R_d sequence's d): one for stf-bilinear, stf-trilinear
+// and stf-bicubic (texfilter/stf.glsl remaps it for each decision), two for stf-ewa's 2D point.
 int harnessStfDims(int filterId) {
-  return 1;
+  return filterId == kFilterStfEwa ? 2 : 1;
 }
 
 // Runs stochastic filter filterId at uv: texels = texels read (1: one texelFetch), lod = the D it
-// picked its level by (kNoLod where none). d is D after bias, as classic.frag computes it.
-vec4 harnessStochastic(int filterId, vec2 uv, float d, out int texels, out float lod) {
+// picked its level by (kNoLod where none). d is D after bias, as classic.frag computes it; stf-ewa
+// applies pc.lodBias as aniso.frag's ewa does (derivatives scaled by 2^bias) and pc.maxAniso.
+vec4 harnessStochastic(int filterId, vec2 uv, vec2 duvDx, vec2 duvDy, float d, out int texels, out float lod) {
   vec4 u = tf_noise(kNoise, noiseTile, uvec2(gl_FragCoord.xy), uint(pc.frame), harnessStfDims(filterId));
   texels = 1;
   lod = kNoLod;
   if (filterId == kFilterStfBilinear) return tf_stf_bilinear(sceneTexture, uv, 0, kWrapMode, u.x);
+  if (filterId == kFilterStfBicubic) return tf_stf_bicubic(sceneTexture, uv, 0, kWrapMode, u.x);
+  if (filterId == kFilterStfEwa) {
+    float scale = exp2(pc.lodBias);
+    return tf_stf_ewa(sceneTexture, uv, duvDx * scale, duvDy * scale, pc.maxAniso, kWrapMode, u.xy, lod);
+  }
   if (filterId == kFilterStfTrilinear) {
     lod = d;
     return tf_stf_trilinear_lambda(sceneTexture, uv, d, kWrapMode, u.x);

@@ -79,6 +79,8 @@ TF_CONST kFilterHardwareLod = 14; // hw-trilinear-lod: textureLod at the sampler
 // Stochastic filters (stochastic.frag): one texel per pixel, drawn with its filter weight.
 TF_CONST kFilterStfBilinear = 20;
 TF_CONST kFilterStfTrilinear = 21;
+TF_CONST kFilterStfEwa = 22;
+TF_CONST kFilterStfBicubic = 23;
 
 // Push constants: one block shared by every pipeline (<= 128 bytes, the guaranteed minimum).
 #ifdef __cplusplus

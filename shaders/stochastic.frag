@@ -4,9 +4,11 @@
 // kNoise = --noise, pc.frame = --frame, the blue-noise tile at kBindingNoise):
 //   stf-bilinear   tf_stf_bilinear on level 0              (expected value: bilinear)
 //   stf-trilinear  manual D, tf_stf_trilinear_lambda       (expected value: trilinear)
+//   stf-bicubic    tf_stf_bicubic on level 0               (expected value: the cubic B-spline)
+//   stf-ewa        tf_stf_ewa, clamp pc.maxAniso           (expected value: close to ewa)
 // Inputs as classic.frag: harnessUv(), harnessDerivatives() (kDerivMode), pc.lodBias added to D,
 // kEmulation bit 0 for lavapipe's log2 in D (the trilinear fraction is never truncated).
-// outStats = (texels read: 1, D; kNoLod for stf-bilinear).
+// outStats = (texels read: 1, D; kNoLod for stf-bilinear and stf-bicubic; EWA's level for stf-ewa).
 #extension GL_GOOGLE_include_directive : require
 #include "harness.glsl"
 #include "harness_stochastic.glsl"
@@ -18,6 +20,6 @@ void main() {
   float d = harnessManualLod(duvDx, duvDy);
   int texels;
   float lod;
-  outColor = harnessStochastic(kFilterId, uv, d, texels, lod);
+  outColor = harnessStochastic(kFilterId, uv, duvDx, duvDy, d, texels, lod);
   outStats = vec2(float(texels), lod);
 }

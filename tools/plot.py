@@ -3,8 +3,10 @@
 
 usage: plot.py sequence REPORT.json OUTDIR     error.png (RMSE per frame per filter) and
                                                flicker.png (a bar per filter)
+       plot.py converge REPORT.json OUT.png    log-log RMSE against frames accumulated, per noise
+                                               kind, vs the twin and vs the truth
 
-One subcommand per kind of report; `texfilter sequence` runs this script itself
+One subcommand per kind of report; `texfilter sequence` and `converge` run this script themselves
 (host/commands/plots.cpp), installed as share/texfilter/plot.py. Exit codes: 0 ok, 2 bad
 arguments or report, 3 matplotlib missing (the message names the Debian package).
 """
@@ -109,6 +111,62 @@ def run_sequence(args):
     return 0
 
 
+def plot_converge(plt, report, path):
+    """Log-log RMSE against frames accumulated: per noise kind vs the twin (solid) and vs the truth
+    (dashed), with 1/sqrt(N) and 1/N guides and the twin's own distance to the truth."""
+    fig, ax = plt.subplots(figsize=(8, 5))
+    first = None
+    for i, entry in enumerate(report["noise"]):
+        points = entry["checkpoints"]
+        frames = [p["frames"] for p in points]
+        twin = [number(p["vs_twin"]["rmse"]) for p in points]
+        truth = [number(p["vs_truth"]["rmse"]) for p in points]
+        color = "C%d" % i
+        ax.plot(frames, twin, marker="o", markersize=3, color=color,
+                label="%s: vs %s" % (entry["noise"], report["twin"]))
+        ax.plot(frames, truth, linestyle="--", color=color, linewidth=1,
+                label="%s: vs truth" % entry["noise"])
+        if first is None:
+            first = (frames, twin[0])
+    if first is not None:
+        frames, start = first
+        ax.plot(frames, [start / math.sqrt(n) for n in frames], color="grey", linewidth=0.8,
+                linestyle=":", label="1/sqrt(N)")
+        ax.plot(frames, [start / n for n in frames], color="black", linewidth=0.8,
+                linestyle=":", label="1/N")
+    floor = number(report["twin_vs_truth"]["rmse"])
+    if not math.isnan(floor) and floor > 0:
+        ax.axhline(floor, color="grey", linestyle="-.", linewidth=1)
+        ax.annotate("%s vs truth: %.4f" % (report["twin"], floor), (0.01, floor),
+                    xycoords=("axes fraction", "data"), va="bottom", fontsize="small", color="grey")
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ax.set_xlabel("frames accumulated (plain mean)")
+    ax.set_ylabel("RMSE (linear RGB)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize="small", ncol=2)
+    ax.set_title("%s on %s, %dx%d, truth %dx%d spp (%s)" % (
+        report["filter"], report["scene"], report["width"], report["height"], report["spp"],
+        report["spp"], report["device"].split(" / ")[0]), fontsize="medium")
+    fig.tight_layout()
+    save(fig, path)
+    plt.close(fig)
+
+
+def run_converge(args):
+    try:
+        with open(args.report) as f:
+            report = json.load(f)
+        if report.get("command") != "converge" or not report.get("noise"):
+            raise ValueError("not a `texfilter converge` report")
+    except (OSError, ValueError) as e:
+        sys.stderr.write("plot.py: %s: %s\n" % (args.report, e))
+        return 2
+    plt = load_pyplot()
+    plot_converge(plt, report, args.out)
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     kinds = parser.add_subparsers(dest="kind", required=True)
@@ -116,6 +174,10 @@ def main():
     sequence.add_argument("report")
     sequence.add_argument("outdir")
     sequence.set_defaults(run=run_sequence)
+    converge = kinds.add_parser("converge", help="converge.png (log-log RMSE per frame count) of a converge report.json")
+    converge.add_argument("report")
+    converge.add_argument("out")
+    converge.set_defaults(run=run_converge)
     args = parser.parse_args()
     return args.run(args)
 

@@ -7,6 +7,7 @@ add_library(texfilter_commands STATIC
   staging.cpp
   plots.cpp
   sequence.cpp
+  converge.cpp
 )
 target_link_libraries(texfilter_commands PUBLIC texfilter_gpu)
 # The plotting script in the source tree: plots.cpp's fallback when it is not installed beside the binary.

@@ -24,6 +24,8 @@ static constexpr int kSheetTileWidth = 320;
 
 struct FilterResult {
   const FilterInfo* filter = nullptr;
+  std::string name;             // the filter's, or "<filter>@<N>" for a stochastic one's mean of N frames
+  int accumulated = 0;          // frames averaged (0: one frame)
   RenderOutput output;
   ImageMetrics vsReference;
   bool hasTwin = false;
@@ -87,16 +89,16 @@ static bool writeOutputs(const std::string& staging, const RenderOutput& referen
   tiles.push_back({&legend, "error heat map scale", scale});
   for (size_t i = 0; i < results.size(); ++i) {
     const FilterResult& r = results[i];
-    std::string base = staging + "/" + r.filter->name;
+    std::string base = staging + "/" + r.name;
     if (!writeImage(r.output.color, base + ".png", error) || !writeImage(r.output.color, base + ".exr", error)) return false;
     if (r.filter->debug) {
-      tiles.push_back({&r.output.color, r.filter->name, subtitle(r)});
+      tiles.push_back({&r.output.color, r.name, subtitle(r)});
       continue;
     }
     heatMaps[i] = errorHeatMap(r.output.color, reference.color);
     if (!writeImage(heatMaps[i], base + ".err.png", error)) return false;
-    tiles.push_back({&r.output.color, r.filter->name, subtitle(r)});
-    tiles.push_back({&heatMaps[i], std::string(r.filter->name) + " error", ""});
+    tiles.push_back({&r.output.color, r.name, subtitle(r)});
+    tiles.push_back({&heatMaps[i], r.name + " error", ""});
   }
   if (!writeImage(reference.color, staging + "/supersample.png", error) ||
       !writeImage(reference.color, staging + "/supersample.exr", error))
@@ -109,7 +111,8 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
                        const std::vector<FilterResult>& results, double referenceMs, double wallSeconds) {
   json filters = json::array();
   for (const FilterResult& r : results) {
-    json entry = {{"name", r.filter->name}, {"gpu_ms", r.output.gpuMs}};
+    json entry = {{"name", r.name}, {"filter", r.filter->name}, {"gpu_ms", r.output.gpuMs}};
+    if (r.accumulated > 0) entry["accumulated_frames"] = r.accumulated; // gpu_ms: one frame's
     entry["vs_reference"] = r.filter->debug ? json(nullptr) : metricsJson(r.vsReference);
     if (r.hasTwin) {
       entry["vs_twin"] = metricsJson(r.vsTwin);
@@ -134,6 +137,8 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
           {"max_aniso", s.maxAniso},
           {"lod_bias", s.lodBias},
           {"affine_uv", s.affineUv},
+          {"noise", noiseName(s.noise)},
+          {"accumulate", c.accumulate},
           {"memory", {{"level0_bytes", renderer.level0Bytes},
                       {"mip_chain_bytes", renderer.textureBytes},
                       {"ripmap_bytes", renderer.ripmapBytes},
@@ -150,16 +155,26 @@ static bool renderAll(Renderer& renderer, const CompareCommand& c, const std::ve
   std::map<std::string, const RenderOutput*> rendered;
   std::map<std::string, RenderOutput> extraTwins;
   size_t n = filters.size() + 1;
-  results.resize(filters.size());
+  results.clear();
+  results.reserve(2 * filters.size()); // no reallocation: `rendered` points into it
   for (size_t i = 0; i < filters.size(); ++i) {
-    FilterResult& r = results[i];
-    r.filter = filters[i];
-    if (!renderOne(renderer, *r.filter, c.common.settings, c.frames, r.output, error)) return false;
-    progress(c, i + 2, n, r.filter->name, r.output.gpuMs, secondsSince(start));
-    if (r.filter->manual && !r.filter->debug) r.texelsPerPixel = meanTexels(r.output.stats);
-    r.output.stats = ImageF{}; // not needed any more: keep memory down
-    rendered[r.filter->name] = &r.output;
-    if (!r.filter->debug) r.vsReference = compareImages(r.output.color, reference.color);
+    const FilterInfo* f = filters[i];
+    bool accumulated = f->family == FilterFamily::Stochastic && c.accumulate > 0;
+    for (int pass = 0; pass < (accumulated ? 2 : 1); ++pass) {
+      FilterResult& r = results.emplace_back();
+      r.filter = f;
+      r.name = pass == 0 ? f->name : std::string(f->name) + "@" + std::to_string(c.accumulate);
+      r.accumulated = pass == 0 ? 0 : c.accumulate;
+      bool ok = pass == 0 ? renderOne(renderer, *f, c.common.settings, c.frames, r.output, error)
+                          : renderAccumulated(renderer, *f, c.common.settings, c.accumulate, 0.0, r.output, error);
+      if (!ok) return false;
+      if (pass == 1) r.output.gpuMs = results[results.size() - 2].output.gpuMs; // one frame's draw
+      progress(c, i + 2, n, r.name.c_str(), r.output.gpuMs, secondsSince(start));
+      if (f->manual && !f->debug) r.texelsPerPixel = meanTexels(r.output.stats);
+      r.output.stats = ImageF{}; // not needed any more: keep memory down
+      if (pass == 0) rendered[f->name] = &r.output;
+      if (!f->debug) r.vsReference = compareImages(r.output.color, reference.color);
+    }
   }
   for (FilterResult& r : results) {
     if (!r.filter->twin[0]) continue;

@@ -9,6 +9,7 @@ struct CompareCommand {
   std::string outDir;
   std::string filters = "all";
   int frames = 5;       // timed frames per filter (median)
+  int accumulate = 64;  // stochastic filters: also a row of the mean of this many frames (0: none)
   bool quiet = false;
 };
 

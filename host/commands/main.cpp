@@ -3,6 +3,7 @@
 #include "commands/bench.h"
 #include "commands/cli.h"
 #include "commands/compare.h"
+#include "commands/converge.h"
 #include "commands/sequence.h"
 #include "gpu/filters.h"
 #include "core/image_io.h"
@@ -149,6 +150,9 @@ int main(int argc, char** argv) {
   compareCmd->add_option("--out", compare.outDir, "output folder")->required();
   compareCmd->add_option("--filters", compare.filters, "comma-separated filter names, or all (default)");
   compareCmd->add_option("--frames", compare.frames, "timed frames per filter (median; default 5)")->check(CLI::Range(1, 32));
+  compareCmd->add_option("--accumulate", compare.accumulate,
+                         "stochastic filters: also the mean of N frames as <filter>@N (default 64, 0: none)")
+      ->check(CLI::Range(0, 65536));
   compareCmd->add_flag("--quiet", compare.quiet, "no progress lines");
 
   SequenceCommand sequence;
@@ -162,6 +166,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, 100000));
   sequenceCmd->add_flag("--keep-frames", sequence.keepFrames, "also write DIR/<filter>/NNNN.exr (linear) for every frame");
   sequenceCmd->add_flag("--quiet", sequence.quiet, "no progress lines");
+
+  ConvergeCommand converge;
+  CLI::App* convergeCmd = app.add_subcommand("converge", "a stochastic filter's mean over frames against its twin and the truth, "
+                                                         "per noise kind: report.json, converge.png");
+  addCommonOptions(convergeCmd, converge.common);
+  convergeCmd->add_option("--filter", converge.filter, "a stochastic filter (stf-*)")->required();
+  convergeCmd->add_option("--out", converge.outDir, "output folder")->required();
+  convergeCmd->add_option("--frames", converge.frames, "frames accumulated (default 256; checkpoints 1, 2, 4, ...)")
+      ->check(CLI::Range(1, 65536));
+  convergeCmd->add_flag("--quiet", converge.quiet, "no progress lines");
 
   BenchCommand bench;
   CLI::App* benchCmd = app.add_subcommand("bench", "draw times of filters against their hardware twins, same run");
@@ -198,6 +212,10 @@ int main(int argc, char** argv) {
   }
   if (*compareCmd) return runCompare(compare, deviceName);
   if (*sequenceCmd) return runSequence(sequence, deviceName);
+  if (*convergeCmd) {
+    converge.allNoise = convergeCmd->count("--noise") == 0; // no --noise: every kind
+    return runConverge(converge, deviceName);
+  }
   if (*benchCmd) return runBench(bench, deviceName);
   if (*viewCmd) return runView(view, deviceName);
   return kExitBadInput;

@@ -132,11 +132,13 @@ bool addFrame(Sequence& s, Track& t, int frame, const RenderOutput& out, const I
   return writeImage(out.color, frameFolder(s, t) + name, error);
 }
 
-// The settings of one frame of a track: the command's, one draw, timed when the device can.
-RenderSettings frameSettings(const Sequence& s) {
+// The settings of one frame of a track: the command's, one draw, timed when the device can; the
+// stochastic filters' noise of that frame (--frame + frame).
+RenderSettings frameSettings(const Sequence& s, int frame) {
   RenderSettings settings = s.command->common.settings;
   settings.time = s.session.renderer.device->timestamps;
   settings.frames = 1;
+  settings.frame += frame;
   return settings;
 }
 
@@ -147,12 +149,12 @@ bool renderFrame(Sequence& s, int frame, int& code, std::string& error) {
   r.viewProj = cameraViewProj(cameraAtFrame(s.session.scene, frame, s.frames), float(r.width) / float(r.height));
   RenderOutput truth, out;
   code = kExitBadInput;
-  if (!renderFilter(r, *s.truth.filter, frameSettings(s), truth, error)) return false;
+  if (!renderFilter(r, *s.truth.filter, frameSettings(s, frame), truth, error)) return false;
   code = kExitFailure;
   if (!addFrame(s, s.truth, frame, truth, truth.color, error)) return false;
   for (Track& t : s.filters) {
     code = kExitBadInput;
-    if (!renderFilter(r, *t.filter, frameSettings(s), out, error)) return false;
+    if (!renderFilter(r, *t.filter, frameSettings(s, frame), out, error)) return false;
     code = kExitFailure;
     if (!addFrame(s, t, frame, out, truth.color, error)) return false;
   }

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -232,4 +233,124 @@ TEST_F(Stf, RenderAccumulatedIsTheMeanOfFrames) {
   std::string error;
   ASSERT_TRUE(renderAccumulated(renderer, *findFilter("stf-trilinear"), s, 4, 0.0, out, error)) << error;
   EXPECT_EQ(rmse(out.color, accumulatedImage(mean)), 0.0);
+}
+
+// A still camera: trilinear draws the same frame every time (flicker 0), stf-trilinear a new
+// noise every frame (flicker well above: here > 0.01 of linear luminance), and the exponential
+// moving average of its frames, as a temporal filter keeps it (weight 0.1), changes by 0.1 times
+// a frame's distance from the average: less than half of stf's own flicker. The truth is still,
+// so R_t - R_t-1 = 0 and the twin's image serves as R.
+TEST_F(Stf, StillCameraFlicker) {
+  const int w = 96, h = 54;
+  ASSERT_NO_FATAL_FAILURE(open("scenes/plane.toml", w, h));
+  ImageF still = run("trilinear").color;
+  FlickerMeter twin, stf, average;
+  Accumulator ema = makeAccumulator(w, h, 0.1);
+  for (int f = 0; f < 16; ++f) {
+    ImageF frame = run("stf-trilinear", noiseSettings(tf::kNoiseBlue, f)).color;
+    addFrame(ema, frame);
+    addFlickerFrame(twin, run("trilinear").color, still);
+    addFlickerFrame(stf, frame, still);
+    addFlickerFrame(average, accumulatedImage(ema), still);
+  }
+  double twinFlicker = flickerTotals(twin)->flicker, stfFlicker = flickerTotals(stf)->flicker;
+  double emaFlicker = flickerTotals(average)->flicker;
+  std::printf("still camera, 16 frames: flicker trilinear %.5f, stf-trilinear %.5f, its EMA (0.1) %.5f\n", twinFlicker,
+              stfFlicker, emaFlicker);
+  EXPECT_EQ(twinFlicker, 0.0);
+  EXPECT_GT(stfFlicker, 0.01);
+  EXPECT_LT(emaFlicker, 0.5 * stfFlicker);
+}
+
+// The uniform cubic B-spline of a level at texel-space st (centres at integers, repeat wrap), on
+// the CPU in double precision: per axis the weights ((1-t)^3, 3t^3 - 6t^2 + 4, -3t^3 + 3t^2 + 3t +
+// 1, t^3) / 6 of texels floor(st) - 1 .. floor(st) + 2, clamped to the edge (magnify's wrap).
+// stf-bicubic's deterministic twin until a GPU one is in the table.
+glm::dvec3 bsplineClampedAt(const ImageF& level, glm::dvec2 st) {
+  glm::dvec2 base = glm::floor(st), t = st - base;
+  auto weights = [](double x) {
+    return std::array<double, 4>{(1 - x) * (1 - x) * (1 - x) / 6, (3 * x * x * x - 6 * x * x + 4) / 6,
+                                 (-3 * x * x * x + 3 * x * x + 3 * x + 1) / 6, x * x * x / 6};
+  };
+  std::array<double, 4> wx = weights(t.x), wy = weights(t.y);
+  glm::dvec3 sum(0.0);
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 4; ++a) {
+      int x = std::clamp(int(base.x) + a - 1, 0, level.width - 1);
+      int y = std::clamp(int(base.y) + b - 1, 0, level.height - 1);
+      sum += wx[size_t(a)] * wy[size_t(b)] * glm::dvec3(level.at(x, y));
+    }
+  return sum;
+}
+
+// stf-bicubic on magnify (9 x 9 pixels per texel) is unbiased: the mean of 256 white-noise frames
+// against the B-spline at each pixel's exact uv (testkit's ray cast; the GPU's interpolated uv
+// differs by ~1e-6 texel), by the variance test of MeanOfFramesIsTheTwin: sum (mean - B)^2 over
+// sum var / N in [0.8, 1.25]. B-spline weights are never 0 inside (t in (0, 1)), so every pixel
+// has noise and a biased filter (e.g. bilinear's weights) fails.
+TEST_F(Stf, BicubicMeanIsTheBspline) {
+  const int w = 144, h = 81, frames = 256;
+  ASSERT_NO_FATAL_FAILURE(open("scenes/magnify.toml", w, h));
+  TextureData texture;
+  std::string error;
+  ASSERT_TRUE(buildSceneTexture(texture, scene.texture, error)) << error;
+  ASSERT_EQ(scene.texture.wrap, WrapMode::Clamp);
+  std::vector<ImageF> levels = quantizedLevels(texture);
+  std::vector<PixelGeometry> geometry = scenePixelGeometry(scene, w, h);
+  std::vector<glm::dvec3> sum(size_t(w) * h, glm::dvec3(0.0)), sum2 = sum;
+  for (int f = 0; f < frames; ++f) {
+    ImageF frame = run("stf-bicubic", noiseSettings(tf::kNoiseWhite, f)).color;
+    ASSERT_EQ(frame.pixels.size(), sum.size());
+    for (size_t i = 0; i < sum.size(); ++i) {
+      glm::dvec3 v = glm::dvec3(frame.pixels[i]);
+      sum[i] += v;
+      sum2[i] += v * v;
+    }
+  }
+  double squared = 0.0, expected = 0.0;
+  for (size_t i = 0; i < sum.size(); ++i) {
+    ASSERT_TRUE(geometry[i].hit);
+    glm::dvec2 st = geometry[i].uv * glm::dvec2(levels[0].width, levels[0].height) - 0.5;
+    glm::dvec3 mean = sum[i] / double(frames);
+    glm::dvec3 variance = (sum2[i] - double(frames) * mean * mean) / double(frames - 1);
+    glm::dvec3 d = mean - bsplineClampedAt(levels[0], st);
+    squared += glm::dot(d, d);
+    expected += (variance.x + variance.y + variance.z) / frames;
+  }
+  ASSERT_GT(expected, 0.0);
+  double ratio = squared / expected;
+  std::printf("stf-bicubic, %d white frames: sum (mean - B-spline)^2 / sum var/N = %.3f\n", frames, ratio);
+  EXPECT_GT(ratio, 0.8);
+  EXPECT_LT(ratio, 1.25);
+}
+
+// stf-ewa reads one texel and its mean over frames approaches ewa, the filter it samples: after
+// 64 r2 frames its RMSE against ewa is below half of trilinear's against ewa (trilinear blurs
+// what ewa keeps), and it is closer to the truth than trilinear. (Its expected value is not
+// exactly ewa's: a continuous Gaussian's mass per texel cell against ewa's weights at texel
+// centres; docs/stochastic.md.)
+TEST_F(Stf, EwaApproachesEwa) {
+  const int w = 128, h = 72;
+  ASSERT_NO_FATAL_FAILURE(open("scenes/plane.toml", w, h));
+  RenderSettings truthSettings;
+  truthSettings.spp = 8;
+  ImageF truth = run("supersample", truthSettings).color;
+  ImageF ewa = run("ewa").color, trilinear = run("trilinear").color;
+  Accumulator mean = makeAccumulator(w, h, 0.0);
+  for (int f = 0; f < 64; ++f) {
+    RenderOutput out = run("stf-ewa", noiseSettings(tf::kNoiseR2, f));
+    for (const glm::vec4& s : out.stats.pixels) {
+      if (s.x >= 0.0f) {
+        ASSERT_EQ(s.x, 1.0f);
+      }
+    }
+    addFrame(mean, out.color);
+  }
+  ImageF image = accumulatedImage(mean);
+  double vsEwa = rmse(image, ewa), trilinearVsEwa = rmse(trilinear, ewa);
+  double vsTruth = rmse(image, truth), trilinearVsTruth = rmse(trilinear, truth);
+  std::printf("stf-ewa, 64 r2 frames: RMSE vs ewa %.5f (trilinear vs ewa %.5f), vs truth %.5f (trilinear %.5f, ewa %.5f)\n",
+              vsEwa, trilinearVsEwa, vsTruth, trilinearVsTruth, rmse(ewa, truth));
+  EXPECT_LT(vsEwa, 0.5 * trilinearVsEwa);
+  EXPECT_LT(vsTruth, trilinearVsTruth);
 }
