@@ -43,6 +43,10 @@ python3 tools/results-table.py "$work/plane-dolly/report.json" | python3 tools/m
 $tf sequence --scene scenes/tunnel-fly.toml --out "$work/tunnel-fly" --filters $motion --spp 8 --quiet
 python3 tools/results-table.py "$work/tunnel-fly/report.json" | python3 tools/mdblock.py docs/sequence.md tunnel-fly
 
+# Stochastic filtering (docs/stochastic.md): stf-trilinear's mean over frames per noise kind.
+$tf converge --scene scenes/plane.toml --filter stf-trilinear --out "$work/converge" --width 640 --height 360 --frames 256 --spp 8 --quiet
+cp "$work/converge/converge.png" docs/plane-converge.png
+
 if [[ "${1:-}" != "--no-bench" ]]; then
   $tf bench --scene scenes/plane.toml --aniso-sweep > "$work/bench.md"
   python3 tools/mdblock.py README.md bench < "$work/bench.md"

@@ -96,14 +96,22 @@ def plot_sequence_flicker(plt, report, path):
     plt.close(fig)
 
 
-def run_sequence(args):
+def load_report(path, command, key):
+    """The report.json of `texfilter <command>` with a non-empty `key`, or None (message printed)."""
     try:
-        with open(args.report) as f:
+        with open(path) as f:
             report = json.load(f)
-        if report.get("command") != "sequence" or not report.get("filters"):
-            raise ValueError("not a `texfilter sequence` report with filters")
+        if report.get("command") != command or not report.get(key):
+            raise ValueError("not a `texfilter %s` report with %s" % (command, key))
+        return report
     except (OSError, ValueError) as e:
-        sys.stderr.write("plot.py: %s: %s\n" % (args.report, e))
+        sys.stderr.write("plot.py: %s: %s\n" % (path, e))
+        return None
+
+
+def run_sequence(args):
+    report = load_report(args.report, "sequence", "filters")
+    if report is None:
         return 2
     plt = load_pyplot()
     plot_sequence_error(plt, report, os.path.join(args.outdir, "error.png"))
@@ -122,7 +130,8 @@ def plot_converge(plt, report, path):
         twin = [number(p["vs_twin"]["rmse"]) for p in points]
         truth = [number(p["vs_truth"]["rmse"]) for p in points]
         color = "C%d" % i
-        ax.plot(frames, twin, marker="o", markersize=3, color=color,
+        marker = "osD^v"[i % 5]  # r2 and blue often coincide: the markers tell them apart
+        ax.plot(frames, twin, marker=marker, markersize=4, fillstyle="none", color=color,
                 label="%s: vs %s" % (entry["noise"], report["twin"]))
         ax.plot(frames, truth, linestyle="--", color=color, linewidth=1,
                 label="%s: vs truth" % entry["noise"])
@@ -130,7 +139,7 @@ def plot_converge(plt, report, path):
             first = (frames, twin[0])
     if first is not None:
         frames, start = first
-        ax.plot(frames, [start / math.sqrt(n) for n in frames], color="grey", linewidth=0.8,
+        ax.plot(frames, [start / math.sqrt(n) for n in frames], color="grey", linewidth=1.0,
                 linestyle=":", label="1/sqrt(N)")
         ax.plot(frames, [start / n for n in frames], color="black", linewidth=0.8,
                 linestyle=":", label="1/N")
@@ -154,13 +163,8 @@ def plot_converge(plt, report, path):
 
 
 def run_converge(args):
-    try:
-        with open(args.report) as f:
-            report = json.load(f)
-        if report.get("command") != "converge" or not report.get("noise"):
-            raise ValueError("not a `texfilter converge` report")
-    except (OSError, ValueError) as e:
-        sys.stderr.write("plot.py: %s: %s\n" % (args.report, e))
+    report = load_report(args.report, "converge", "noise")
+    if report is None:
         return 2
     plt = load_pyplot()
     plot_converge(plt, report, args.out)

@@ -199,18 +199,9 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   }
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
   Staging staging;
-  RendererRequest request;
-  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
-    if (beginStaging(staging, c.outDir, error)) return int(kExitOk);
-    printError(error);
-    return int(kExitBadInput);
-  };
   RenderSession session;
-  int code = openRenderer(session, c.common, deviceName, request);
-  if (code != kExitOk) {
-    discardStaging(staging);
-    return code;
-  }
+  int code = openStagedRenderer(session, c.common, deviceName, {}, staging, c.outDir);
+  if (code != kExitOk) return code;
   auto fail = [&](int failure) {
     discardStaging(staging);
     printError(error);

@@ -149,17 +149,9 @@ int runConverge(ConvergeCommand& c, const std::string& deviceName) {
   Staging staging;
   RendererRequest request;
   request.withRipmap = findFilter(filter->twin)->family == FilterFamily::Aniso; // ewa's twin reads it
-  request.beforeDevice = [&](DeviceOptions&) {
-    if (beginStaging(staging, c.outDir, error)) return int(kExitOk);
-    printError(error);
-    return int(kExitBadInput);
-  };
   RenderSession session;
-  int code = openRenderer(session, c.common, deviceName, request);
-  if (code != kExitOk) {
-    discardStaging(staging);
-    return code;
-  }
+  int code = openStagedRenderer(session, c.common, deviceName, request, staging, c.outDir);
+  if (code != kExitOk) return code;
   code = renderAndWrite(session, c, *filter, staging, start, error);
   if (code == kExitOk && !publishStaging(staging, error)) code = kExitFailure;
   if (code != kExitOk) {

@@ -52,3 +52,16 @@ void discardStaging(Staging& staging) {
   fs::remove_all(staging.folder, ec);
   staging.folder.clear();
 }
+
+int openStagedRenderer(RenderSession& session, CommonOptions& options, const std::string& deviceName,
+                       RendererRequest request, Staging& staging, const std::string& dir) {
+  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
+    std::string error;
+    if (beginStaging(staging, dir, error)) return int(kExitOk);
+    printError(error);
+    return int(kExitBadInput);
+  };
+  int code = openRenderer(session, options, deviceName, request);
+  if (code != kExitOk) discardStaging(staging);
+  return code;
+}

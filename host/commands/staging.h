@@ -3,6 +3,8 @@
 // leaves nothing half-written (compare, sequence).
 #pragma once
 
+#include "commands/cli.h"
+
 #include <string>
 
 struct Staging {
@@ -17,6 +19,12 @@ bool beginStaging(Staging& staging, const std::string& dir, std::string& error);
 /// Moves everything in the staging folder into DIR, replacing older files and folders of the same
 /// names, then removes the staging folder.
 bool publishStaging(Staging& staging, std::string& error);
+
+/// openRenderer (commands/cli.h) with DIR staged once the scene is known good: beginStaging in the
+/// beforeDevice hook (a DIR that cannot be made is exit 2, printed); on any failure the staging
+/// folder is discarded and the exit code returned.
+int openStagedRenderer(RenderSession& session, CommonOptions& options, const std::string& deviceName,
+                       RendererRequest request, Staging& staging, const std::string& dir);
 
 /// Removes the staging folder and everything in it (DIR keeps what it had).
 void discardStaging(Staging& staging);

@@ -48,7 +48,7 @@ set(texfilter_gpu_groups
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
   "gpu.sequence|Sequence.*|gpu,cli"
-  "gpu.stochastic|Stf.*|gpu,stochastic"
+  "gpu.stochastic|Stf.*:StfCli.*|gpu,stochastic"
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
   "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a

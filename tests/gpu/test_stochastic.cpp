@@ -12,17 +12,24 @@
 #include "gpu_device.h"
 #include "shared.h"
 #include "testkit.h"
+#include "cli_run.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
 
 namespace {
 
@@ -353,4 +360,99 @@ TEST_F(Stf, EwaApproachesEwa) {
               vsEwa, trilinearVsEwa, vsTruth, trilinearVsTruth, rmse(ewa, truth));
   EXPECT_LT(vsEwa, 0.5 * trilinearVsEwa);
   EXPECT_LT(vsTruth, trilinearVsTruth);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command line: converge's report and exit codes, compare's accumulated rows.
+
+namespace {
+
+Command runCli(const std::string& args) {
+  fs::create_directories(fs::path(TEXFILTER_TEST_OUT_DIR) / "stochastic");
+  return runTexfilter(args, (fs::path(TEXFILTER_TEST_OUT_DIR) / "stochastic" / "cli-output.txt").string());
+}
+
+fs::path freshDir(const std::string& name) {
+  fs::path dir = fs::path(TEXFILTER_TEST_OUT_DIR) / "stochastic" / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+} // namespace
+
+// converge at 48x27, 5 frames: a report per noise kind with checkpoints 1, 2, 4, 5; frame 1's
+// error against the twin is one stf frame's (the same for every run of it), the twin's distance to
+// the truth is reported; converge.png is drawn (or skipped with a warning without matplotlib).
+TEST(StfCli, ConvergeReport) {
+  fs::path out = freshDir("converge");
+  Command c = runCli("converge --scene '" + sourcePath("scenes/plane.toml") +
+                     "' --filter stf-trilinear --frames 5 --width 48 --height 27 --spp 2 --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(c.code, 0) << c.output;
+  json report = readJson(out / "report.json");
+  EXPECT_EQ(report["command"], "converge");
+  EXPECT_EQ(report["filter"], "stf-trilinear");
+  EXPECT_EQ(report["twin"], "trilinear");
+  ASSERT_EQ(report["noise"].size(), 3u);
+  for (const json& kind : report["noise"]) {
+    std::vector<int> frames;
+    for (const json& p : kind["checkpoints"]) {
+      frames.push_back(p["frames"].get<int>());
+      EXPECT_GT(p["vs_twin"]["rmse"].get<double>(), 0.0);
+      EXPECT_GT(p["vs_truth"]["rmse"].get<double>(), 0.0);
+    }
+    EXPECT_EQ(frames, (std::vector<int>{1, 2, 4, 5})) << kind["noise"];
+    EXPECT_TRUE(fs::exists(out / (kind["noise"].get<std::string>() + "-mean.png")));
+  }
+  EXPECT_GT(report["twin_vs_truth"]["rmse"].get<double>(), 0.0);
+  if (report["plots"]["status"] == "drawn") {
+    EXPECT_TRUE(fs::exists(out / "converge.png"));
+  }
+  // Only the kind --noise names.
+  fs::path one = freshDir("converge-one");
+  c = runCli("converge --scene '" + sourcePath("scenes/plane.toml") + "' --filter stf-bilinear --noise white --frames 2 "
+             "--width 32 --height 18 --spp 1 --quiet --out '" + one.string() + "'");
+  ASSERT_EQ(c.code, 0) << c.output;
+  json single = readJson(one / "report.json");
+  ASSERT_EQ(single["noise"].size(), 1u);
+  EXPECT_EQ(single["noise"][0]["noise"], "white");
+}
+
+// Bad input is exit 2 with nothing written: a filter that is not stochastic, an unknown noise.
+TEST(StfCli, ConvergeBadInput) {
+  fs::path out = freshDir("converge-bad");
+  Command c = runCli("converge --scene '" + sourcePath("scenes/plane.toml") + "' --filter trilinear --frames 2 --out '" +
+                     out.string() + "'");
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_NE(c.output.find("stochastic"), std::string::npos) << c.output;
+  EXPECT_FALSE(folderHasFiles(out));
+  c = runCli("converge --scene '" + sourcePath("scenes/plane.toml") + "' --filter stf-trilinear --noise pink --out '" +
+             out.string() + "'");
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_FALSE(folderHasFiles(out));
+  c = runCli("render --scene '" + sourcePath("scenes/plane.toml") + "' --filter stf-trilinear --ema 0.5 --out '" +
+             (out / "x.png").string() + "'");
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_FALSE(folderHasFiles(out));
+}
+
+// compare gives each stochastic filter a second row, <filter>@N: the mean of N frames, closer to
+// its twin than the single frame.
+TEST(StfCli, CompareAccumulatedRows) {
+  fs::path out = freshDir("compare");
+  Command c = runCli("compare --scene '" + sourcePath("scenes/plane.toml") +
+                     "' --filters stf-trilinear --accumulate 8 --frames 1 --width 48 --height 27 --spp 2 --quiet --out '" +
+                     out.string() + "'");
+  ASSERT_EQ(c.code, 0) << c.output;
+  json report = readJson(out / "report.json");
+  std::map<std::string, json> rows;
+  for (const json& f : report["filters"]) rows[f["name"].get<std::string>()] = f;
+  ASSERT_TRUE(rows.count("stf-trilinear") && rows.count("stf-trilinear@8")) << report["filters"].dump();
+  EXPECT_EQ(rows["stf-trilinear@8"]["accumulated_frames"], 8);
+  EXPECT_LT(rows["stf-trilinear@8"]["vs_twin"]["rmse"].get<double>(), rows["stf-trilinear"]["vs_twin"]["rmse"].get<double>());
+  EXPECT_TRUE(fs::exists(out / "stf-trilinear@8.png"));
 }
