@@ -7,7 +7,8 @@ add_executable(texfilter_render_case
   ${CMAKE_CURRENT_LIST_DIR}/case_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reference_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/references.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/truth_check.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/truth_check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/failure_page.cpp)
 target_link_libraries(texfilter_render_case PRIVATE texfilter_testkit texfilter_gpu)
 target_compile_definitions(texfilter_render_case PRIVATE TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
