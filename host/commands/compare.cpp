@@ -111,7 +111,8 @@ static bool writeOutputs(const std::string& staging, const RenderOutput& referen
 /// The texture memory a filter reads: level 0 only, the mip chain, or the ripmap's atlas.
 static size_t textureBytesRead(const FilterInfo& f, const Renderer& renderer) {
   if (f.shaderId == tf::kFilterRipmap) return renderer.ripmapBytes;
-  bool level0 = f.sampler.levelZeroOnly || f.shaderId == tf::kFilterNearest || f.shaderId == tf::kFilterBilinear;
+  bool level0 = f.sampler.levelZeroOnly || f.shaderId == tf::kFilterNearest || f.shaderId == tf::kFilterBilinear ||
+                f.shaderId == tf::kFilterStfBilinear || f.shaderId == tf::kFilterStfBicubic;
   return level0 ? renderer.level0Bytes : renderer.textureBytes;
 }
 
