@@ -132,8 +132,9 @@ bool addFrame(Sequence& s, Track& t, int frame, const RenderOutput& out, const I
   return writeImage(out.color, frameFolder(s, t) + name, error);
 }
 
-// The settings of one frame of a track: the command's, one draw, timed when the device can; the
-// stochastic filters' noise of that frame (--frame + frame).
+// The settings of frame t of a track: the command's, one draw, timed when the device can. The
+// stochastic filters draw their noise for frame index --frame + t, so the noise changes from frame
+// to frame as it would in a renderer (deterministic filters ignore it).
 RenderSettings frameSettings(const Sequence& s, int frame) {
   RenderSettings settings = s.command->common.settings;
   settings.time = s.session.renderer.device->timestamps;
