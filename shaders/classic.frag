@@ -6,6 +6,11 @@
 //   trilinear-lod          manual D + one textureLod through the hardware trilinear sampler (the
 //                          host binds sceneTexture with LINEAR/LINEAR/mipmapMode LINEAR here)
 //   trilinear-grad         manual D + one textureGrad with an isotropic 2^D-texel footprint
+//   bicubic-*              level 0 bicubic (texfilter/bicubic.glsl): -exact and
+//                          -catmull-rom-exact from 16 texelFetch, -bspline from 4 and
+//                          -catmull-rom from 9 bilinear taps through the trilinear sampler
+//   smart-bicubic          bicubic-bspline magnified, trilinear (textureLod) from D = 1, lerped
+//                          in between
 //   debug-lod              D as a colour ramp (below)
 //   debug-aniso            rho_max / rho_min as a colour ramp (below)
 // Inputs: harnessUv() (perspective or affine), harnessDerivatives() (kDerivMode: fine or
@@ -42,6 +47,7 @@
 #include "texfilter/lod.glsl"
 #include "texfilter/bilinear.glsl"
 #include "texfilter/trilinear.glsl"
+#include "texfilter/bicubic.glsl"
 
 // The debug-lod colour of D (see the header).
 vec3 debugLodColor(float d) {
@@ -114,6 +120,28 @@ void main() {
   case kFilterTrilinearGrad: {
     color = tf_trilinear_grad_lambda(sceneTexture, uv, d);
     stats = vec2(float(harnessTrilinearTexels(d, levels)), d);
+    break;
+  }
+  case kFilterBicubicExact:
+    color = tf_bicubic_exact(sceneTexture, uv, 0, wrap);
+    stats = vec2(16.0, kNoLod);
+    break;
+  case kFilterBicubicCatmullRomExact:
+    color = tf_catmull_rom_exact(sceneTexture, uv, 0, wrap);
+    stats = vec2(16.0, kNoLod);
+    break;
+  case kFilterBicubicBspline: // 4 bilinear taps of 4 texels
+    color = tf_bicubic_bspline(sceneTexture, uv, size, 0.0);
+    stats = vec2(16.0, kNoLod);
+    break;
+  case kFilterBicubicCatmullRom: // 9 bilinear taps of 4 texels (the sampler reads them all)
+    color = tf_catmull_rom_bilinear(sceneTexture, uv, size, 0.0);
+    stats = vec2(36.0, kNoLod);
+    break;
+  case kFilterSmartBicubic: {
+    color = tf_smart_bicubic_lambda(sceneTexture, uv, d);
+    float trilinearTexels = float(harnessTrilinearTexels(d, levels));
+    stats = vec2(d >= 1.0 ? trilinearTexels : (d > 0.0 ? 16.0 + trilinearTexels : 16.0), d);
     break;
   }
   case kFilterDebugLod:

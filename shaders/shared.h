@@ -69,6 +69,12 @@ TF_CONST kFilterDebugCost = 11;
 TF_CONST kFilterSupersample = 12;
 TF_CONST kFilterTrilinearGrad = 13;
 TF_CONST kFilterHardwareLod = 14; // hw-trilinear-lod: textureLod at the sampler's own LOD (hardware.frag)
+// Bicubic and summed-area filters: ids 30..39 (classic.frag; texfilter/bicubic.glsl).
+TF_CONST kFilterBicubicExact = 30;           // bicubic-exact: cubic B-spline, 16 texelFetch
+TF_CONST kFilterBicubicBspline = 31;         // bicubic-bspline: the same from 4 bilinear taps
+TF_CONST kFilterBicubicCatmullRom = 32;      // bicubic-catmull-rom: Catmull-Rom from 9 bilinear taps
+TF_CONST kFilterBicubicCatmullRomExact = 33; // bicubic-catmull-rom-exact: Catmull-Rom, 16 texelFetch
+TF_CONST kFilterSmartBicubic = 34;           // smart-bicubic: bicubic magnified, trilinear from D = 1
 
 // Push constants: one block shared by every pipeline (<= 128 bytes, the guaranteed minimum).
 #ifdef __cplusplus

@@ -7,6 +7,7 @@ add_executable(texfilter_unit_tests
   unit/test_textures.cpp
   unit/test_reference.cpp
   unit/test_reference_ewa.cpp
+  unit/test_reference_bicubic.cpp
   unit/test_metrics.cpp
 )
 target_link_libraries(texfilter_unit_tests PRIVATE texfilter_core GTest::gtest_main)

@@ -33,8 +33,20 @@ oiiotool "$work/rotated/ripmap.png" "$work/rotated/ewa.png" "$work/rotated/ripma
 python3 tools/results-table.py "$work/rotated/report.json" > "$work/rotated/table.md"
 python3 tools/mdblock.py README.md rotated < "$work/rotated/table.md"
 
+# Bicubic magnification on magnify: bilinear's diamonds at the texel corners, gone under the
+# B-spline; Catmull-Rom keeps the contrast (crops of the image's middle, left to right).
+bicubic=hw-bilinear,bicubic-exact,bicubic-bspline,bicubic-catmull-rom,bicubic-catmull-rom-exact,smart-bicubic
+$tf compare --scene scenes/magnify.toml --out "$work/magnify" --filters "$bicubic" --width 640 --height 360 --quiet
+crop=(--cut 240x160+200+100)
+oiiotool "$work/magnify/hw-bilinear.png" "${crop[@]}" "$work/magnify/bicubic-bspline.png" "${crop[@]}" \
+  "$work/magnify/bicubic-catmull-rom.png" "${crop[@]}" --mosaic 3x1 -o docs/magnify-bicubic.png
+python3 tools/results-table.py "$work/magnify/report.json" > "$work/magnify/table.md"
+python3 tools/mdblock.py README.md magnify < "$work/magnify/table.md"
+
 if [[ "${1:-}" != "--no-bench" ]]; then
   $tf bench --scene scenes/plane.toml --aniso-sweep > "$work/bench.md"
   python3 tools/mdblock.py README.md bench < "$work/bench.md"
+  $tf bench --scene scenes/magnify.toml --filters "${bicubic#hw-bilinear,},bilinear" > "$work/bench-bicubic.md"
+  python3 tools/mdblock.py README.md bench-bicubic < "$work/bench-bicubic.md"
 fi
 echo "make-docs: updated docs/*.png and README.md's generated blocks; look at them before committing" >&2

@@ -8,6 +8,7 @@ add_library(texfilter_core STATIC
   image_io.cpp
   reference.cpp
   reference_ewa.cpp
+  reference_bicubic.cpp
   metrics.cpp
   sheet.cpp
   errors.cpp

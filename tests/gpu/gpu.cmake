@@ -8,7 +8,7 @@ add_library(texfilter_testkit STATIC ${CMAKE_CURRENT_LIST_DIR}/testkit.cpp)
 target_include_directories(texfilter_testkit PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(texfilter_testkit PUBLIC texfilter_core)
 
-add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp)
+add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp ${CMAKE_CURRENT_LIST_DIR}/test_bicubic.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -25,6 +25,7 @@ set(texfilter_gpu_groups
   "gpu.determinism|Gpu.RendersAreBitIdentical|gpu,determinism"
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
+  "gpu.bicubic|Gpu.Bicubic*|gpu,probe"
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a
 # new TEST_F always runs somewhere; it runs none while the list covers them all.

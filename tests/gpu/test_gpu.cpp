@@ -11,6 +11,7 @@
 #include "core/scene.h"
 #include "shared.h"
 #include "testkit.h"
+#include "gpu_fixture.h"
 #include "core/textures.h"
 
 #include <gtest/gtest.h>
@@ -25,14 +26,10 @@
 
 namespace fs = std::filesystem;
 
-#ifndef TEXFILTER_SOURCE_DIR
-#error TEXFILTER_SOURCE_DIR must name the source tree
-#endif
-
-namespace {
-
 Device* gDevice = nullptr;
 std::string gDeviceError;
+
+namespace {
 
 class GpuEnvironment : public ::testing::Environment {
 public:
@@ -46,85 +43,6 @@ public:
   void TearDown() override {
     if (gDevice) destroyDevice(*gDevice);
     gDevice = nullptr;
-  }
-};
-
-// Fails the test on any validation message it caused.
-class Gpu : public ::testing::Test {
-protected:
-  int messagesBefore = 0;
-  void SetUp() override {
-    if (!gDevice) {
-      GTEST_SKIP() << "no usable Vulkan device: " << gDeviceError;
-    }
-    messagesBefore = gDevice->validationMessages;
-  }
-  void TearDown() override {
-    if (gDevice) {
-      EXPECT_EQ(gDevice->validationMessages - messagesBefore, 0) << "validation messages during the test";
-    }
-  }
-};
-
-std::string sourcePath(const std::string& relative) { return std::string(TEXFILTER_SOURCE_DIR) + "/" + relative; }
-
-std::string outPath(const std::string& name) {
-  fs::path dir = fs::path(TEXFILTER_TEST_OUT_DIR);
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
-
-Scene loadOrDie(const std::string& path) {
-  Scene scene;
-  std::string error;
-  EXPECT_TRUE(loadScene(scene, path, error)) << error;
-  return scene;
-}
-
-std::vector<std::string> shippedScenes() {
-  std::vector<std::string> scenes;
-  for (const auto& entry : fs::directory_iterator(sourcePath("scenes")))
-    if (entry.path().extension() == ".toml") scenes.push_back(entry.path().string());
-  std::sort(scenes.begin(), scenes.end());
-  EXPECT_FALSE(scenes.empty()) << "no scenes/*.toml";
-  return scenes;
-}
-
-// A scene with its texture as uploaded and the exact per-pixel geometry at w x h (testkit.h).
-struct SceneSetup {
-  Scene scene;
-  TextureData texture;
-  std::vector<ImageF> levels;          // quantizedLevels(texture)
-  std::vector<PixelGeometry> geometry; // scenePixelGeometry(scene, w, h)
-};
-
-// Call as ASSERT_NO_FATAL_FAILURE(setUpScene(...)).
-void setUpScene(SceneSetup& s, const std::string& path, int w, int h) {
-  s.scene = loadOrDie(path);
-  std::string error;
-  ASSERT_TRUE(buildSceneTexture(s.texture, s.scene.texture, error)) << error;
-  s.levels = quantizedLevels(s.texture);
-  s.geometry = scenePixelGeometry(s.scene, w, h);
-}
-
-struct Render {
-  Renderer renderer;
-  bool ok = false;
-  Render(const Scene& scene, int w, int h) {
-    std::string error;
-    ok = createRenderer(renderer, *gDevice, scene, w, h, error);
-    EXPECT_TRUE(ok) << scene.path << ": " << error;
-  }
-  ~Render() { destroyRenderer(renderer); }
-  RenderOutput run(const std::string& filter, RenderSettings settings = {}) {
-    RenderOutput out;
-    std::string error;
-    const FilterInfo* info = findFilter(filter);
-    EXPECT_NE(info, nullptr) << filter;
-    if (info && ok) {
-      EXPECT_TRUE(renderFilter(renderer, *info, settings, out, error)) << filter << ": " << error;
-    }
-    return out;
   }
 };
 

@@ -2,7 +2,7 @@
 // A compute-shader user (no derivatives in this stage): -DTF_NO_DERIVATIVES leaves out lod.glsl's
 // tf_derivs_* helpers (dFdx), and the uv derivatives come from the shader's own pixel mapping.
 // Every snippet that takes explicit derivatives works here: lod, bilinear, trilinear (exact and
-// textureLod / textureGrad paths), ewa, ewa_approx, ripmap, barycentric, srgb.
+// textureLod / textureGrad paths), bicubic, ewa, ewa_approx, ripmap, barycentric, srgb.
 #extension GL_GOOGLE_include_directive : require
 #include "texfilter/lod.glsl"
 #include "texfilter/trilinear.glsl"
@@ -11,6 +11,7 @@
 #include "texfilter/ripmap.glsl"
 #include "texfilter/barycentric.glsl"
 #include "texfilter/srgb.glsl"
+#include "texfilter/bicubic.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform sampler2D tex;
@@ -35,6 +36,9 @@ void main() {
          + tf_ewa_lavapipe(tex, uv, dx, dy)
          + tf_ewa_approx(tex, uv, dx, dy, 16.0)
          + tf_ripmap(atlas, uv, dx, dy, pc.ripmapBase, TF_WRAP_REPEAT, texels, level)
+         + tf_bicubic_exact(tex, uv, 0) + tf_catmull_rom_exact(tex, uv, 0, TF_WRAP_CLAMP)
+         + tf_bicubic_bspline(tex, uv) + tf_catmull_rom_bilinear(tex, uv, size, 0.0)
+         + tf_smart_bicubic(tex, uv, dx, dy) + tf_smart_bicubic_lambda(tex, uv, lambda)
          + tf_srgb_to_linear(texelFetch(atlas, p, 0)) + vec4(tf_srgb_to_linear(vec3(0.5)), 0.0);
   vec3 w = tf_barycentric(uv, vec2(0.0), vec2(1.0, 0.0), vec2(0.0, 1.0));
   imageStore(outImage, p, c + vec4(w, lod + float(texels) + level.x));
