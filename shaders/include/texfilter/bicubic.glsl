@@ -1,62 +1,43 @@
-// texfilter/bicubic.glsl — bicubic magnification: the cubic B-spline and Catmull-Rom filters of
-// the Mitchell-Netravali family, exact from 16 texelFetch (wrap in the shader) or fast from a few
-// bilinear taps through a LINEAR sampler (Sigg and Hadwiger), and smart-bicubic: bicubic when
-// magnifying, blended into trilinear over the first LOD unit of minification (as OpenImageIO's
-// "smartbicubic" does), so it can be a material's only filter.
+// texfilter/bicubic.glsl: bicubic magnification, cubic B-spline and Catmull-Rom.
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the texfilter authors; the licence text: texfilter's LICENSE file.
 //
-// use: vec4 tf_cubic_weights(float a, float b, float c)      // Mitchell-Netravali (B, C) weights
-// use: vec4 tf_bspline_weights(float a)                      // B = 1, C = 0
-// use: vec4 tf_catmull_rom_weights(float a)                  // B = 0, C = 1/2
-// use: vec4 tf_bicubic_exact(sampler2D t, vec2 uv, int level [, int wrap])           // 16 texelFetch
-// use: vec4 tf_catmull_rom_exact(sampler2D t, vec2 uv, int level [, int wrap])       // 16 texelFetch
-// use: vec4 tf_bicubic_bspline(sampler2D t, vec2 uv, vec2 size, float level)         // 4 textureLod
-// use: vec4 tf_bicubic_bspline(sampler2D t, vec2 uv)                                 // level 0
-// use: vec4 tf_catmull_rom_bilinear(sampler2D t, vec2 uv, vec2 size, float level)    // 9 textureLod
-// use: vec4 tf_catmull_rom_bilinear(sampler2D t, vec2 uv)                            // level 0
-// use: vec4 tf_smart_bicubic_lambda(sampler2D t, vec2 uv, float lambda)
+// The two cubic filters of Mitchell and Netravali's family that matter for magnification: the
+// B-spline (smooth, never overshoots, blurs; what OpenImageIO's InterpBicubic uses) and
+// Catmull-Rom (interpolates the texels, overshoots at edges). Exact from 16 texelFetch with the
+// wrap in the shader, or fast from bilinear taps through t's LINEAR sampler (4 for the B-spline,
+// 9 for Catmull-Rom); smart-bicubic blends into trilinear over D in [0, 1] (one filter for both).
+//
+// use: vec4 tf_bicubic_exact(sampler2D t, vec2 uv, int level [, int wrap])          // 16 texelFetch
+// use: vec4 tf_catmull_rom_exact(sampler2D t, vec2 uv, int level [, int wrap])      // 16 texelFetch
+// use: vec4 tf_bicubic_bspline(sampler2D t, vec2 uv [, vec2 size, float level])     // 4 textureLod
+// use: vec4 tf_catmull_rom_bilinear(sampler2D t, vec2 uv [, vec2 size, float level]) // 9 textureLod
 // use: vec4 tf_smart_bicubic(sampler2D t, vec2 uv, vec2 duv_dx, vec2 duv_dy)
+// use: vec4 tf_smart_bicubic_lambda(sampler2D t, vec2 uv, float lambda)
+// use: vec4 tf_cubic_weights(float a, float b, float c)        // Mitchell-Netravali (B, C) weights
+// use: vec4 tf_bspline_weights(float a)                        // B = 1, C = 0
+// use: vec4 tf_catmull_rom_weights(float a)                    // B = 0, C = 1/2
 //
-// uv is normalized. The exact forms take a level (0 <= level < textureQueryLevels(t)) and a wrap
-// mode TF_WRAP_* of texfilter/bilinear.glsl (default TF_DEFAULT_WRAP) and work on any sampler.
-// The bilinear-tap forms need a sampler with LINEAR min/mag filters (smart-bicubic also mipmapMode
-// LINEAR); wrap is the sampler's address mode, size the level's size in texels (textureSize(t, 0)
-// for level 0; tf_level_size of bilinear.glsl otherwise) and level an integer-valued LOD. Every
-// form uses only explicit LODs, so it works in compute shaders too (smart-bicubic with your own
-// lambda; tf_smart_bicubic takes derivatives you pass).
+// level: a level of t (exact forms: int; tap forms: an integer-valued LOD, default 0) and size
+// its size in texels (default textureSize(t, 0)); wrap: TF_WRAP_* (texfilter/bilinear.glsl),
+// default TF_DEFAULT_WRAP; the tap forms use the sampler's address mode and need LINEAR filters,
+// smart-bicubic also mipmapMode LINEAR. Only explicit LODs: all of it works in compute shaders.
 //
-// Formulas:
-//   texel space with centres at integers: s = uv * size - 0.5, i = floor(s), a = s - i; the four
-//   texels i - 1 .. i + 2 sit at distances 1 + a, a, 1 - a, 2 - a; result = sum_x sum_y
-//   w_x w_y T[i + x, j + y], x, y in {-1, 0, 1, 2} (separable).
-//   The cubic kernel of Mitchell and Netravali, "Reconstruction Filters in Computer Graphics"
-//   (SIGGRAPH 1988), eq. 8, for distance d:
-//     6 k(d) = (12 - 9B - 6C) d^3 + (-18 + 12B + 6C) d^2 + (6 - 2B)              for d < 1
-//     6 k(d) = (-B - 6C) d^3 + (6B + 30C) d^2 + (-12B - 48C) d + (8B + 24C)      for 1 <= d < 2
-//   B = 1, C = 0: the cubic B-spline (smooth, approximating, weights >= 0: what OpenImageIO's
-//   InterpBicubic uses); B = 0, C = 1/2: Catmull-Rom (interpolating: the texel values at texel
-//   centres; negative lobes, so it overshoots at edges). Both reproduce constants and linear
-//   ramps exactly (the weights sum to 1 and their first moment is a).
-//   4-tap B-spline, Sigg and Hadwiger, "Fast Third-Order Texture Filtering" (GPU Gems 2, ch. 20):
-//   the B-spline weights are all >= 0, so each pair of neighbours is one bilinear tap:
-//     g0 = w0 + w1 at i - 1 + w1 / g0,  g1 = w2 + w3 at i + 1 + w3 / g1   (per axis)
-//   result = sum g_x g_y bilinear(tap_x, tap_y): 4 taps, 16 texels.
-//   9-tap Catmull-Rom: w0, w3 <= 0 < w1, w2, so only the middle pair merges (its weight
-//   w1 + w2 >= 1): taps at i - 1 (weight w0), i + w2 / (w1 + w2) (weight w1 + w2) and i + 2
-//   (weight w3) per axis, 3 x 3 taps. The outer taps land on texel centres, where bilinear is the
-//   texel itself.
-//   Error of the tap forms against the exact ones: only the sampler's rounding of the tap
-//   coordinates (Vulkan: subTexelPrecisionBits >= 4; lavapipe: 8) and its 8-bit weights. A tap
-//   moved by e texels changes the result by at most e x g x (the step between its two texels):
-//   with 8 bits e <= 2^-9, so a 0 -> 1 edge moves each axis' pair by <= 0.002 (B-spline,
-//   g <= 1) and 0.0024 (Catmull-Rom, g <= 1.25). docs (README) report the measured maxima on
-//   the magnify scene. A 5-tap Catmull-Rom (dropping the four corner taps, whose weight products
-//   w0 w0, w0 w3, w3 w0, w3 w3 sum to at most (|w0| + |w3|)^2 = 1/64 at a = 1/2) is not offered:
-//   it is off by up to 1/64 of the local contrast, 4x the 8-bit step.
-//   smart-bicubic: lambda <= 0: the 4-tap B-spline of level 0; lambda >= 1: trilinear
-//   (textureLod(t, uv, lambda)); between, lerp(bicubic, trilinear(lambda), lambda): continuous
-//   in lambda at both ends.
+// options (#define before the first texfilter #include):
+//   those of texfilter/lod.glsl and texfilter/bilinear.glsl, which this file includes.
 //
-// Options: those of texfilter/bilinear.glsl (TF_DEFAULT_WRAP) and texfilter/lod.glsl.
+// formula: s = uv * size - 0.5, i = floor(s), a = s - i; texels i-1 .. i+2 weighted by the kernel
+//   at distances 1 + a, a, 1 - a, 2 - a, separably. 6 k(d) = (12 - 9B - 6C) d^3 +
+//   (-18 + 12B + 6C) d^2 + (6 - 2B) for d < 1, (-B - 6C) d^3 + (6B + 30C) d^2 + (-12B - 48C) d +
+//   (8B + 24C) for 1 <= d < 2. 4 taps: per axis g0 = w0 + w1 at i - 1 + w1 / g0, g1 = w2 + w3 at
+//   i + 1 + w3 / g1. 9 taps: w0 at i - 1, w1 + w2 at i + w2 / (w1 + w2), w3 at i + 2.
+//   smart: lerp(bicubic, textureLod(t, uv, lambda), clamp(lambda, 0, 1)).
+//
+// requires: GLSL 330, GLSL ES 300 (floatBitsToInt, through texfilter/lod.glsl)
+//
+// cite: D. Mitchell, A. Netravali, "Reconstruction Filters in Computer Graphics" (SIGGRAPH 1988),
+//   eq. 8; C. Sigg, M. Hadwiger, "Fast Third-Order Texture Filtering" (GPU Gems 2, ch. 20);
+//   E. Catmull, R. Rom, "A Class of Local Interpolating Splines" (1974). More: docs/snippets.md.
 #ifndef TF_BICUBIC_GLSL
 #define TF_BICUBIC_GLSL
 
