@@ -11,6 +11,8 @@ add_library(texfilter_core STATIC
   reference_ewa.cpp
   reference_bicubic.cpp
   metrics.cpp
+  blue_noise.cpp
+  accumulate.cpp
   sheet.cpp
   errors.cpp
 )

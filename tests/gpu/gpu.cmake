@@ -29,7 +29,7 @@ endforeach()
 add_custom_target(texfilter_test_shaders_cap8 DEPENDS ${texfilter_cap_spirv})
 
 add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp ${CMAKE_CURRENT_LIST_DIR}/test_sequence.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_bicubic.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_bicubic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_stochastic.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -48,6 +48,7 @@ set(texfilter_gpu_groups
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
   "gpu.sequence|Sequence.*|gpu,cli"
+  "gpu.stochastic|Stf.*|gpu,stochastic"
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
   "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe"
   "gpu.bicubic|Gpu.Bicubic*|gpu,probe")

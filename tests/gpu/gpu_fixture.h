@@ -1,5 +1,5 @@
 // gpu_fixture.h — what the GoogleTest files of texfilter_gpu_tests share: the one Vulkan device of
-// the process (created by test_gpu.cpp's GpuEnvironment), the Gpu fixture that skips without a
+// the process (gpu_device.h; created by test_gpu.cpp's GpuEnvironment), the Gpu fixture that skips without a
 // device and fails a test on any validation message it caused, and small scene/render helpers.
 #pragma once
 
@@ -8,6 +8,7 @@
 #include "gpu/device.h"
 #include "gpu/filters.h"
 #include "gpu/render.h"
+#include "gpu_device.h"
 #include "testkit.h"
 
 #include <gtest/gtest.h>
@@ -21,22 +22,20 @@
 #error TEXFILTER_SOURCE_DIR must name the source tree
 #endif
 
-extern Device* gDevice;          // null when no usable device (gDeviceError says why)
-extern std::string gDeviceError;
 
 // Fails the test on any validation message it caused.
 class Gpu : public ::testing::Test {
 protected:
   int messagesBefore = 0;
   void SetUp() override {
-    if (!gDevice) {
-      GTEST_SKIP() << "no usable Vulkan device: " << gDeviceError;
+    if (!gpuTestDevice()) {
+      GTEST_SKIP() << "no usable Vulkan device: " << gpuTestDeviceError();
     }
-    messagesBefore = gDevice->validationMessages;
+    messagesBefore = gpuTestDevice()->validationMessages;
   }
   void TearDown() override {
-    if (gDevice) {
-      EXPECT_EQ(gDevice->validationMessages - messagesBefore, 0) << "validation messages during the test";
+    if (gpuTestDevice()) {
+      EXPECT_EQ(gpuTestDevice()->validationMessages - messagesBefore, 0) << "validation messages during the test";
     }
   }
 };
@@ -87,7 +86,7 @@ struct Render {
   bool ok = false;
   Render(const Scene& scene, int w, int h) {
     std::string error;
-    ok = createRenderer(renderer, *gDevice, scene, w, h, error);
+    ok = createRenderer(renderer, *gpuTestDevice(), scene, w, h, error);
     EXPECT_TRUE(ok) << scene.path << ": " << error;
   }
   ~Render() { destroyRenderer(renderer); }
