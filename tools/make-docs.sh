@@ -35,6 +35,16 @@ oiiotool "$work/rotated/ripmap.png" "$work/rotated/ewa.png" "$work/rotated/ripma
 python3 tools/results-table.py "$work/rotated/report.json" > "$work/rotated/table.md"
 python3 tools/mdblock.py README.md rotated < "$work/rotated/table.md"
 
+# Bicubic magnification on magnify: bilinear's diamonds at the texel corners, gone under the
+# B-spline; Catmull-Rom keeps the contrast (crops of the image's middle, left to right).
+bicubic=hw-bilinear,bicubic-exact,bicubic-bspline,bicubic-catmull-rom,bicubic-catmull-rom-exact,smart-bicubic
+$tf compare --scene scenes/magnify.toml --out "$work/magnify" --filters "$bicubic" --width 640 --height 360 --quiet
+crop=(--cut 240x160+200+100)
+oiiotool "$work/magnify/hw-bilinear.png" "${crop[@]}" "$work/magnify/bicubic-bspline.png" "${crop[@]}" \
+  "$work/magnify/bicubic-catmull-rom.png" "${crop[@]}" --mosaic 3x1 -o docs/magnify-bicubic.png
+python3 tools/results-table.py "$work/magnify/report.json" > "$work/magnify/table.md"
+python3 tools/mdblock.py README.md magnify < "$work/magnify/table.md"
+
 # Motion (docs/sequence.md): plane-dolly's 32 frames, the strip (README), the flicker bars and the
 # results tables of plane-dolly and tunnel-fly.
 motion=hw-nearest,hw-trilinear,hw-aniso16,trilinear,ewa
@@ -52,5 +62,7 @@ cp "$work/converge/converge.png" docs/plane-converge.png
 if [[ "${1:-}" != "--no-bench" ]]; then
   $tf bench --scene scenes/plane.toml --aniso-sweep > "$work/bench.md"
   python3 tools/mdblock.py README.md bench < "$work/bench.md"
+  $tf bench --scene scenes/magnify.toml --filters "${bicubic#hw-bilinear,},bilinear" > "$work/bench-bicubic.md"
+  python3 tools/mdblock.py README.md bench-bicubic < "$work/bench-bicubic.md"
 fi
 echo "make-docs: updated docs/*.png and the generated blocks of README.md and docs/sequence.md; look at them before committing" >&2
