@@ -28,14 +28,30 @@ foreach(name scene.vert aniso.frag)
 endforeach()
 add_custom_target(texfilter_test_shaders_cap8 DEPENDS ${texfilter_cap_spirv})
 
-add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp)
+# docs/snippets.md's compute example, compiled as a user would (glslc, the snippets on the include
+# path), for Gpu.ComputeExampleMatchesCpuEwa (test_compute.cpp).
+set(texfilter_compute_example_spv ${CMAKE_BINARY_DIR}/tests/shaders-consumer/example_compute.comp.spv)
+add_custom_command(
+  OUTPUT ${texfilter_compute_example_spv}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/tests/shaders-consumer
+  COMMAND ${GLSLC} --target-env=vulkan1.2 -O -Werror -I ${CMAKE_SOURCE_DIR}/shaders/include
+          -MD -MF ${texfilter_compute_example_spv}.d -o ${texfilter_compute_example_spv}
+          ${CMAKE_SOURCE_DIR}/tests/consumer/example_compute.comp
+  DEPENDS ${CMAKE_SOURCE_DIR}/tests/consumer/example_compute.comp
+  DEPFILE ${texfilter_compute_example_spv}.d
+  COMMENT "glslc tests/consumer/example_compute.comp"
+  VERBATIM)
+add_custom_target(texfilter_test_shaders_compute DEPENDS ${texfilter_compute_example_spv})
+
+add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp ${CMAKE_CURRENT_LIST_DIR}/test_compute.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TEXFILTER_TEST_OUT_DIR="${CMAKE_BINARY_DIR}/tests/gpu"
   TEXFILTER_CAP8_SHADER_DIR="${texfilter_cap_dir}"
+  TEXFILTER_COMPUTE_EXAMPLE_SPV="${texfilter_compute_example_spv}"
   TEXFILTER_EXE="$<TARGET_FILE:texfilter>")
-add_dependencies(texfilter_gpu_tests texfilter texfilter_test_shaders_cap8)
+add_dependencies(texfilter_gpu_tests texfilter texfilter_test_shaders_cap8 texfilter_test_shaders_compute)
 
 # name | gtest filter | labels
 set(texfilter_gpu_groups
@@ -47,7 +63,8 @@ set(texfilter_gpu_groups
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
-  "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe")
+  "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe"
+  "gpu.compute|Gpu.ComputeExampleMatchesCpuEwa|gpu,probe")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a
 # new TEST_F always runs somewhere; it runs none while the list covers them all.
 set(texfilter_gpu_listed)

@@ -1,9 +1,10 @@
 // test_gpu.cpp — GPU tests (lavapipe, validation honoured): every filter on every scene without a
 // validation message or a NaN/Inf pixel, known answers (texel centres, probe-d2), degenerate
 // derivatives, bit-identical reruns, the spec's LOD/colour bounds for trilinear, and the CLI's
-// exit codes. One Vulkan device per process (GpuEnvironment); any validation message during a
-// test fails that test.
+// exit codes. One Vulkan device per process (GpuEnvironment, main below; the fixture `Gpu` is
+// gpu_fixture.h's, shared with test_compute.cpp); any validation message during a test fails it.
 #include "gpu/device.h"
+#include "gpu_fixture.h"
 #include "gpu/filters.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
@@ -30,10 +31,10 @@ namespace fs = std::filesystem;
 #error TEXFILTER_SOURCE_DIR must name the source tree
 #endif
 
-namespace {
-
 Device* gDevice = nullptr;
 std::string gDeviceError;
+
+namespace {
 
 class GpuEnvironment : public ::testing::Environment {
 public:
@@ -47,23 +48,6 @@ public:
   void TearDown() override {
     if (gDevice) destroyDevice(*gDevice);
     gDevice = nullptr;
-  }
-};
-
-// Fails the test on any validation message it caused.
-class Gpu : public ::testing::Test {
-protected:
-  int messagesBefore = 0;
-  void SetUp() override {
-    if (!gDevice) {
-      GTEST_SKIP() << "no usable Vulkan device: " << gDeviceError;
-    }
-    messagesBefore = gDevice->validationMessages;
-  }
-  void TearDown() override {
-    if (gDevice) {
-      EXPECT_EQ(gDevice->validationMessages - messagesBefore, 0) << "validation messages during the test";
-    }
   }
 };
 
