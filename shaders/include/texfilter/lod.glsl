@@ -22,7 +22,9 @@
 // duv_dx, duv_dy: d(uv)/dx and d(uv)/dy per pixel (dFdx(uv), or a mapping's own Jacobian in a
 // compute shader); tex_size: the level-0 size in texels. D is relative to level 0 and always
 // finite: NaN components count as 0, +-Inf clamp to TF_LOD_FOOTPRINT_MAX, a zero footprint
-// gives -32. The tf_derivs_* are macros, so that other stages (compute) can include this file.
+// gives -32. The tf_derivs_* are macros, so that other stages (compute) can include this file;
+// called in compute they fail with "'dFdxFine' : required extension not requested:
+// GL_NV_compute_shader_derivatives": there, pass your mapping's own derivatives instead.
 //
 // options (#define before the first texfilter #include):
 //   TF_LOD_RANGE_MIN = -32.0             lower clamp of every D returned
