@@ -29,7 +29,7 @@ endforeach()
 add_custom_target(texfilter_test_shaders_cap8 DEPENDS ${texfilter_cap_spirv})
 
 # docs/snippets.md's compute example, compiled as a user would (glslc, the snippets on the include
-# path), for Gpu.ComputeExampleMatchesCpuEwa (test_compute.cpp).
+# path), for Compute.ExampleMatchesCpuEwa (test_compute.cpp).
 set(texfilter_compute_example_spv ${CMAKE_BINARY_DIR}/tests/shaders-consumer/example_compute.comp.spv)
 add_custom_command(
   OUTPUT ${texfilter_compute_example_spv}
@@ -44,7 +44,7 @@ add_custom_command(
 add_custom_target(texfilter_test_shaders_compute DEPENDS ${texfilter_compute_example_spv})
 
 add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp ${CMAKE_CURRENT_LIST_DIR}/test_sequence.cpp
-                                   ${CMAKE_CURRENT_LIST_DIR}/test_compute.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_stochastic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_compute.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -64,9 +64,10 @@ set(texfilter_gpu_groups
   "gpu.bounds|Gpu.TrilinearWithinSpecBounds|gpu,bounds"
   "gpu.cli|Cli.*|gpu,cli"
   "gpu.sequence|Sequence.*|gpu,cli"
+  "gpu.stochastic|Stf.*|gpu,stochastic"
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
   "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe"
-  "gpu.compute|Gpu.ComputeExampleMatchesCpuEwa|gpu,probe")
+  "gpu.compute|Compute.*|gpu,probe")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a
 # new TEST_F always runs somewhere; it runs none while the list covers them all.
 set(texfilter_gpu_listed)

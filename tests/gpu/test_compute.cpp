@@ -6,7 +6,7 @@
 #include "core/reference_ewa.h"
 #include "core/textures.h"
 #include "gpu/resources.h"
-#include "gpu_fixture.h"
+#include "gpu_device.h"
 
 #include <glm/gtc/packing.hpp>
 #include <gtest/gtest.h>
@@ -155,6 +155,9 @@ float largestError(const ImageF& gpu, const std::vector<ImageF>& levels, const M
   return worst;
 }
 
+// The fixture (gpu_device.h): a test suite of its own, test_gpu.cpp has `Gpu`.
+class Compute : public GpuTest {};
+
 } // namespace
 
 // The documented compute example resamples a 128^2 texture to 40^2 through a rotated, sheared, minifying map (about 3.8 and
@@ -162,8 +165,8 @@ float largestError(const ImageF& gpu, const std::vector<ImageF>& levels, const M
 // be the CPU reference's EWA with the map's axes as derivatives, within the rgba16f store's
 // rounding (half a step of 2^-11 at values up to 1: 2.4e-4) plus float reordering; the same
 // reference with derivatives off by 1.5x must miss by far more, so the comparison can fail.
-TEST_F(Gpu, ComputeExampleMatchesCpuEwa) {
-  const Device& d = *gDevice;
+TEST_F(Compute, ExampleMatchesCpuEwa) {
+  const Device& d = *gpuTestDevice();
   std::ifstream file(TEXFILTER_COMPUTE_EXAMPLE_SPV, std::ios::binary);
   std::vector<char> spirv((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   ASSERT_TRUE(!spirv.empty() && spirv.size() % 4 == 0) << TEXFILTER_COMPUTE_EXAMPLE_SPV << ": no SPIR-V";

@@ -1,10 +1,9 @@
 // test_gpu.cpp — GPU tests (lavapipe, validation honoured): every filter on every scene without a
 // validation message or a NaN/Inf pixel, known answers (texel centres, probe-d2), degenerate
 // derivatives, bit-identical reruns, the spec's LOD/colour bounds for trilinear, and the CLI's
-// exit codes. One Vulkan device per process (GpuEnvironment, main below; the fixture `Gpu` is
-// gpu_fixture.h's, shared with test_compute.cpp); any validation message during a test fails it.
+// exit codes. One Vulkan device per process (GpuEnvironment); any validation message during a
+// test fails that test.
 #include "gpu/device.h"
-#include "gpu_fixture.h"
 #include "gpu/filters.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
@@ -13,6 +12,7 @@
 #include "shared.h"
 #include "testkit.h"
 #include "cli_run.h"
+#include "gpu_device.h"
 #include "core/textures.h"
 
 #include <gtest/gtest.h>
@@ -31,10 +31,10 @@ namespace fs = std::filesystem;
 #error TEXFILTER_SOURCE_DIR must name the source tree
 #endif
 
+namespace {
+
 Device* gDevice = nullptr;
 std::string gDeviceError;
-
-namespace {
 
 class GpuEnvironment : public ::testing::Environment {
 public:
@@ -50,6 +50,9 @@ public:
     gDevice = nullptr;
   }
 };
+
+// Fails the test on any validation message it caused (gpu_device.h).
+class Gpu : public GpuTest {};
 
 std::string sourcePath(const std::string& relative) { return std::string(TEXFILTER_SOURCE_DIR) + "/" + relative; }
 
@@ -217,7 +220,7 @@ TEST_F(Gpu, ProbeD2ShowsLevel2) {
   Render r(scene, scene.width, scene.height);
   struct Expect { const char* filter; bool lod; };
   for (Expect e : {Expect{"hw-mip-nearest", false}, Expect{"hw-trilinear", false}, Expect{"mip-nearest", true},
-                   Expect{"trilinear", true}, Expect{"trilinear-lod", true}}) {
+                   Expect{"trilinear", true}, Expect{"trilinear-lod", true}, Expect{"stf-trilinear", true}}) {
     ASSERT_NE(findFilter(e.filter), nullptr) << e.filter;
     RenderOutput out = r.run(e.filter);
     int wrongColor = 0, wrongLod = 0;
@@ -490,6 +493,9 @@ TEST(Cli, CompareIntoInvalidOutGivesExit2AndNothingHalfWritten) {
   fs::permissions(ro, fs::perms::owner_all);
   fs::remove_all(ro);
 }
+
+Device* gpuTestDevice() { return gDevice; }
+const std::string& gpuTestDeviceError() { return gDeviceError; }
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
