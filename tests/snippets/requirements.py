@@ -78,9 +78,16 @@ def calls(uses):
     return decls, stmts
 
 
-SINK = "\n".join(f"float req_float({t} x) {{ return {e}; }}" for t, e in [
-    ("float", "x"), ("int", "float(x)"), ("bool", "x ? 1.0 : 0.0"), ("vec2", "x.x"), ("vec3", "x.x"),
-    ("vec4", "x.x"), ("ivec2", "float(x.x)"), ("ivec3", "float(x.x)"), ("ivec4", "float(x.x)")])
+SINK_TYPES = [("float", "x"), ("int", "float(x)"), ("bool", "x ? 1.0 : 0.0"), ("vec2", "x.x"), ("vec3", "x.x"),
+              ("vec4", "x.x"), ("ivec2", "float(x.x)"), ("ivec3", "float(x.x)"), ("ivec4", "float(x.x)")]
+UINT_SINK_TYPES = [("uint", "float(x)"), ("uvec2", "float(x.x)"), ("uvec3", "float(x.x)"), ("uvec4", "float(x.x)")]
+
+
+def sink(number, es):
+    """req_float(x) for every type a `use:` line may return; uint types where the #version has
+    them (GLSL 130, GLSL ES 300), so a snippet's scaffolding one version below still compiles."""
+    types = SINK_TYPES + (UINT_SINK_TYPES if (es and number >= 300) or (not es and number >= 130) else [])
+    return "\n".join(f"float req_float({t} x) {{ return {e}; }}" for t, e in types)
 
 
 def shader(version, stage, include=None, uses=(), defines=(), after=(), extensions=()):
@@ -95,7 +102,7 @@ def shader(version, stage, include=None, uses=(), defines=(), after=(), extensio
     if include:
         lines.append(f'#include "texfilter/{include}"')
     lines += [f"#define {d}" for d in after]
-    lines += ["uniform sampler2D req_texture;", SINK]
+    lines += ["uniform sampler2D req_texture;", sink(number, es)]
     legacy = (number < 130 and not es) or (es and number < 300)
     if stage == "comp":
         lines += ["layout(local_size_x = 1) in;", "buffer ReqOut { float value; } req_result;"]
@@ -322,7 +329,7 @@ def default_wrap(s, run, snippets):
         for name, (defines, call) in variants.items():
             lines = [f"#version {max(s.base.glsl, 140)}", "#extension GL_GOOGLE_include_directive : require"]
             lines += [f"#define {d}" for d in defines]
-            lines += [f'#include "texfilter/{s.file}"', "uniform sampler2D req_texture;", SINK,
+            lines += [f'#include "texfilter/{s.file}"', "uniform sampler2D req_texture;", sink(140, False),
                       "out vec4 req_color;", f"void main() {{ req_color = vec4(req_float({calls[call]})); }}", ""]
             path = os.path.join(folder, f"{name}.frag")
             with open(path, "w", encoding="utf-8") as fh:
