@@ -23,22 +23,8 @@
 #endif
 
 
-// Fails the test on any validation message it caused.
-class Gpu : public ::testing::Test {
-protected:
-  int messagesBefore = 0;
-  void SetUp() override {
-    if (!gpuTestDevice()) {
-      GTEST_SKIP() << "no usable Vulkan device: " << gpuTestDeviceError();
-    }
-    messagesBefore = gpuTestDevice()->validationMessages;
-  }
-  void TearDown() override {
-    if (gpuTestDevice()) {
-      EXPECT_EQ(gpuTestDevice()->validationMessages - messagesBefore, 0) << "validation messages during the test";
-    }
-  }
-};
+// Skips without a device, fails the test on any validation message it caused (gpu_device.h).
+class Gpu : public GpuTest {};
 
 inline std::string sourcePath(const std::string& relative) { return std::string(TEXFILTER_SOURCE_DIR) + "/" + relative; }
 
