@@ -3,6 +3,7 @@
 
 #include "shared.h"
 
+#include <cmath>
 #include <cstdio>
 
 bool parseDerivMode(int& mode, const std::string& text, std::string& error) {
@@ -63,4 +64,21 @@ int closeDevice(Device& device, int exitCode) {
     return exitCode == kExitOk ? kExitFailure : exitCode;
   }
   return exitCode;
+}
+
+int checkRenderOutput(const RenderOutput& output, const Scene& scene, std::string& error) {
+  size_t covered = 0, nonFinite = 0;
+  for (const glm::vec4& s : output.stats.pixels) covered += s.x >= 0.0f; // the stats clear is x = -1
+  for (const glm::vec4& p : output.color.pixels)
+    nonFinite += !(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) && std::isfinite(p.a));
+  if (covered == 0) {
+    error = scene.path + ": no pixel shows the scene: the camera sees none of its meshes (check [camera] eye, "
+                         "target, near, far and the [[mesh]] tables)";
+    return kExitBadInput;
+  }
+  if (nonFinite > 0) {
+    error = scene.path + ": " + std::to_string(nonFinite) + " pixel(s) rendered NaN or infinite";
+    return kExitFailure;
+  }
+  return kExitOk;
 }

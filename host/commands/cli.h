@@ -36,3 +36,12 @@ bool parseDerivMode(int& mode, const std::string& text, std::string& error);
 
 /// True when path ends in .png or .exr (what writeImage can write).
 bool hasImageExtension(const std::string& path);
+
+/// A render that is not a result: no pixel shows the scene (the camera sees none of its geometry:
+/// an all-background image, exit 2) or some pixel is NaN or infinite (exit 1). Returns kExitOk
+/// or that code, with the error naming the scene.
+int checkRenderOutput(const RenderOutput& output, const Scene& scene, std::string& error);
+
+/// The whole command line (main.cpp): parses, runs the command, and turns an escaping exception
+/// or a failed write to stdout into kExitFailure with a message. Returns the exit code.
+int runCommandLine(int argc, char** argv);

@@ -1,8 +1,10 @@
 // compare.cpp — `texfilter compare`. Renders everything first, then writes every output into a
-// staging folder beside DIR and moves the files in at the end: a failure leaves nothing half-written.
+// staged folder (core/files.h) published all at once at the end: a failure leaves nothing
+// half-written, and no empty DIR.
 #include "commands/compare.h"
 
 #include "gpu/filters.h"
+#include "core/files.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
 #include "shared.h"
@@ -13,12 +15,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <unistd.h>
 
-namespace fs = std::filesystem;
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
@@ -51,22 +49,6 @@ static json metricsJson(const ImageMetrics& m) {
   // JSON has no infinity: identical images get "psnr": null.
   json psnr = std::isfinite(m.psnr) ? json(m.psnr) : json(nullptr);
   return {{"rmse", m.rmse}, {"psnr", psnr}, {"max", m.max}, {"p99", m.p99}, {"non_finite", m.nonFinite}};
-}
-
-static bool prepareOutDir(const std::string& dir, std::string& staging, std::string& error) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    error = "--out " + dir + ": cannot create the folder (" + ec.message() + ")";
-    return false;
-  }
-  staging = (fs::path(dir) / (".staging-" + std::to_string(getpid()))).string();
-  fs::create_directories(staging, ec);
-  if (ec) {
-    error = "--out " + dir + ": folder is not writable (" + ec.message() + ")";
-    return false;
-  }
-  return true;
 }
 
 static bool renderOne(Renderer& renderer, const FilterInfo& filter, const RenderSettings& base, int frames,
@@ -167,26 +149,9 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
           {"filters", filters}};
 }
 
-/// Moves the staged files into DIR (replacing older ones) and removes the staging folder.
-static bool publish(const std::string& staging, const std::string& dir, std::string& error) {
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(staging)) {
-    fs::rename(entry.path(), fs::path(dir) / entry.path().filename(), ec);
-    if (ec) {
-      error = "cannot move " + entry.path().string() + " into " + dir + ": " + ec.message();
-      return false;
-    }
-  }
-  fs::remove_all(staging, ec);
-  return true;
-}
-
 static bool writeReport(const std::string& path, const json& report, std::string& error) {
-  std::ofstream file(path);
-  file << report.dump(2) << "\n";
-  file.close();
-  if (!file) error = path + ": cannot write";
-  return bool(file);
+  // Invalid UTF-8 (a scene path is any bytes) is replaced, not thrown about.
+  return writeFileAtomic(path, report.dump(2, ' ', false, json::error_handler_t::replace) + "\n", error);
 }
 
 /// Renders the filters (and any twin not in the list, for vs_twin) and fills the metrics.
@@ -231,24 +196,21 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
   Scene scene;
   if (!loadSceneForCommand(scene, c.common)) return kExitBadInput;
-  std::string staging;
-  if (!prepareOutDir(c.outDir, staging, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+  // Nothing appears in DIR until everything is written; a failure (or an exception) discards it all.
+  StagedFolder out;
+  if (!beginStagedFolder(out, c.outDir, error)) {
+    std::fprintf(stderr, "texfilter: --out %s\n", error.c_str());
     return kExitBadInput;
   }
-  auto discardStaging = [&] {
-    std::error_code ec;
-    fs::remove_all(staging, ec);
-  };
   auto fail = [&](int code) {
-    discardStaging();
+    discardStagedFolder(out);
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     return code;
   };
 
   Device device;
   if (!openDevice(device, deviceName)) { // openDevice has said why
-    discardStaging();
+    discardStagedFolder(out);
     return kExitNoDevice;
   }
   Renderer renderer;
@@ -259,6 +221,8 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   int code = kExitOk;
   if (!renderOne(renderer, *findFilter("supersample"), c.common.settings, 1, reference, error)) {
     code = fail(kExitBadInput);
+  } else if (int bad = checkRenderOutput(reference, scene, error); bad != kExitOk) {
+    code = fail(bad);
   } else {
     progress(c, 1, filters.size() + 1, "supersample", reference.gpuMs,
              secondsSince(start));
@@ -267,8 +231,8 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   if (code == kExitOk) {
     double wall = secondsSince(start);
     json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
-    if (!writeOutputs(staging, reference, results, error) || !writeReport(staging + "/report.json", report, error) ||
-        !publish(staging, c.outDir, error))
+    if (!writeOutputs(out.staging, reference, results, error) || !writeReport(out.staging + "/report.json", report, error) ||
+        !publishStagedFolder(out, error))
       code = fail(kExitFailure);
     else if (!c.quiet)
       std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",

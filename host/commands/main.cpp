@@ -8,9 +8,30 @@
 #include "shared.h"
 #include "commands/viewer.h"
 
+#include "core/files.h"
+
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+// CLI::Range lets NaN through (no comparison with NaN is true): every float option uses this.
+static CLI::Validator finiteRange(float lo, float hi) {
+  std::string range = "[" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) {
+        char* end = nullptr;
+        float value = std::strtof(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(value) || value < lo || value > hi)
+          return text + ": expected a finite number in " + range;
+        return std::string();
+      },
+      "FLOAT in " + range);
+}
 
 static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--scene", o.scenePath, "scene file (TOML)")->required();
@@ -20,9 +41,9 @@ static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--pixel-filter", o.pixelFilter, "supersample's pixel filter: box (default) or gaussian (radius 1.5, sigma 0.5)")
       ->check(CLI::IsMember({"box", "gaussian"}));
   cmd->add_option("--max-aniso", o.settings.maxAniso, "ewa / ewa-approx eccentricity clamp (default 16)")
-      ->check(CLI::Range(1.0f, 64.0f));
+      ->check(finiteRange(1.0f, 64.0f));
   cmd->add_option("--lod-bias", o.settings.lodBias, "LOD bias added to D (sampler mipLodBias for hw-*)")
-      ->check(CLI::Range(-16.0f, 16.0f));
+      ->check(finiteRange(-16.0f, 16.0f));
   cmd->add_option("--derivs", o.derivs, "manual filters' derivatives: fine (dFdxFine) or coarse (2x2 quad, as lavapipe)")
       ->check(CLI::IsMember({"fine", "coarse"}));
   cmd->add_flag("--affine", o.affine, "interpolate uv affinely in screen space (shows the perspective error)");
@@ -63,6 +84,10 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
     std::fprintf(stderr, "texfilter: --out %s: the name must end in .png (sRGB 8-bit) or .exr (linear half)\n", cmd.out.c_str());
     return kExitBadInput;
   }
+  if (!checkOutputFile(cmd.out, error)) { // before any work: a missing or read-only folder is bad input
+    std::fprintf(stderr, "texfilter: --out %s\n", error.c_str());
+    return kExitBadInput;
+  }
   if (!cmd.costOf.empty()) {
     const FilterInfo* of = findFilter(cmd.costOf);
     if (!of || !(of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso) || of->debug) {
@@ -86,9 +111,11 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   if (!renderFilter(renderer, *filter, cmd.common.settings, output, error)) {
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
     code = kExitBadInput;
-  } else if (!writeImage(output.color, cmd.out, error)) {
+  } else if ((code = checkRenderOutput(output, scene, error)) != kExitOk) {
     std::fprintf(stderr, "texfilter: %s\n", error.c_str());
-    code = kExitBadInput;
+  } else if (!writeImage(output.color, cmd.out, error)) { // a full disk: a failure during work
+    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    code = kExitFailure;
   } else if (cmd.common.settings.time) {
     std::printf("%s %s %dx%d: %.3f ms (median of %d frames)\n", scene.name.c_str(), filter->name, scene.width,
                 scene.height, output.gpuMs, cmd.common.settings.frames);
@@ -97,7 +124,31 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   return closeDevice(device, code);
 }
 
-int main(int argc, char** argv) {
+/// On a parse error: when the command line names no command, or one that does not exist, says so
+/// with the list of commands and returns true (CLI11 only says "A subcommand is required"); for a
+/// known command returns false, and CLI11's own message is the right one.
+static bool reportUnknownCommand(const CLI::App& app, int argc, char** argv) {
+  std::string names;
+  bool known = false;
+  std::string first; // the first argument that is not an option (or --device's value)
+  for (int i = 1; i < argc && first.empty(); ++i) {
+    std::string arg = argv[i];
+    if (arg == "--device") ++i;
+    else if (!arg.empty() && arg[0] != '-') first = arg;
+  }
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || sub->get_name() == first;
+  }
+  if (known) return false;
+  if (first.empty())
+    std::fprintf(stderr, "texfilter: a command is required (commands: %s; texfilter --help)\n", names.c_str());
+  else
+    std::fprintf(stderr, "texfilter: unknown command '%s' (commands: %s; texfilter --help)\n", first.c_str(), names.c_str());
+  return true;
+}
+
+static int runCommands(int argc, char** argv) {
   CLI::App app{"texfilter: texture filtering by hand, compared with the hardware sampler and the truth"};
   app.require_subcommand(1);
   app.fallthrough(); // --device may also follow the subcommand
@@ -148,7 +199,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    if (!reportUnknownCommand(app, argc, argv)) app.exit(e);
     return kExitBadInput;
   }
 
@@ -163,3 +214,30 @@ int main(int argc, char** argv) {
   if (*viewCmd) return runView(view, deviceName);
   return kExitBadInput;
 }
+
+int runCommandLine(int argc, char** argv) {
+  int code = kExitFailure;
+  // Every failure is meant to be an error message and an exit code; an exception reaching here is a
+  // bug (or a Vulkan error mid-work), reported as a failure rather than an abort.
+  try {
+    code = runCommands(argc, argv);
+  } catch (const VulkanError& e) {
+    std::fprintf(stderr, "texfilter: %s\n", e.what());
+  } catch (const std::bad_alloc& e) {
+    std::fprintf(stderr, "texfilter: out of host memory (%s)\n", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "texfilter: internal error: an exception escaped: %s\n", e.what());
+  }
+  // Output on stdout (filters, info, bench tables) is part of the result: a failed write fails.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "texfilter: cannot write to standard output: %s\n", std::strerror(errno));
+    if (code == kExitOk) code = kExitFailure;
+  }
+  return code;
+}
+
+// The fuzz test (tests/fuzz) runs the command line in forked children of one process, without
+// paying the ~0.3 s of loading texfilter's libraries per run: it builds this file without main().
+#ifndef TEXFILTER_NO_MAIN
+int main(int argc, char** argv) { return runCommandLine(argc, argv); }
+#endif

@@ -6,6 +6,7 @@ add_library(texfilter_core STATIC
   geometry.cpp
   textures.cpp
   image_io.cpp
+  files.cpp
   reference.cpp
   reference_ewa.cpp
   metrics.cpp

@@ -76,8 +76,7 @@ void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh) {
   }
 }
 
-glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect) {
-  glm::mat4 view = glm::lookAtRH(camera.eye, camera.target, camera.up);
+static glm::mat4 cameraProjection(const CameraDesc& camera, float aspect) {
   glm::mat4 proj;
   if (camera.projection == Projection::Perspective) {
     proj = glm::perspectiveRH_ZO(glm::radians(camera.fovYDeg), aspect, camera.nearPlane, camera.farPlane);
@@ -87,5 +86,47 @@ glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect) {
   }
   // Vulkan's clip y points down: flip so that the image is upright with row 0 at the top.
   proj[1][1] *= -1.0f;
-  return proj * view;
+  return proj;
+}
+
+glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect) {
+  return cameraProjection(camera, aspect) * glm::lookAtRH(camera.eye, camera.target, camera.up);
+}
+
+static bool allFinite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+static bool allFinite(const glm::mat4& m) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (!std::isfinite(m[i][j])) return false;
+  return true;
+}
+
+// The same float operations as glm::lookAtRH and the projections, so that what passes here is what
+// the renderer gets (eye and target 1e-30 apart differ, yet their difference does not normalise).
+std::string cameraProblem(const CameraDesc& camera, float aspect, const char*& key) {
+  key = "target";
+  const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
+  if (!allFinite(forward))
+    return "the view direction target - eye does not normalise in float (eye and target too close together or too "
+           "far apart)";
+  key = "up";
+  const glm::vec3 up = glm::normalize(camera.up);
+  if (!allFinite(up)) return "must be a non-zero direction that normalises in float";
+  if (!(glm::length(glm::cross(forward, up)) >= 1e-4f))
+    return "must not be parallel to the view direction (target - eye): the camera's roll would be undefined";
+  const glm::mat4 proj = cameraProjection(camera, aspect);
+  const bool perspective = camera.projection == Projection::Perspective;
+  key = perspective ? "fov_y_deg" : "ortho_height";
+  const float scaleX = proj[0][0], scaleY = proj[1][1];
+  if (!std::isfinite(scaleX) || !std::isfinite(scaleY) || scaleX == 0.0f || scaleY == 0.0f)
+    return perspective ? "the projection's scale 1 / tan(fov_y_deg / 2) is not a finite, non-zero float"
+                       : "the projection's scale 2 / ortho_height (and its width at this aspect ratio) is not a "
+                         "finite, non-zero float";
+  key = "far";
+  if (!allFinite(proj) || !(camera.farPlane - camera.nearPlane > 0.0f))
+    return "near and far do not give a finite depth mapping in float";
+  key = "eye";
+  if (!allFinite(cameraViewProj(camera, aspect))) return "the camera matrix overflows float";
+  return "";
 }

@@ -1,9 +1,11 @@
-// image_io.cpp — PNG/EXR output with temporary-name-then-rename, and the matching reader.
+// image_io.cpp — PNG/EXR encoded in memory and written atomically, and the checked reader.
 #include "core/image_io.h"
 
-#include <OpenImageIO/imageio.h>
+#include "core/files.h"
+#include "core/scene.h"
 
-#include <unistd.h>
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cassert>
@@ -12,7 +14,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <system_error>
 #include <vector>
 
 namespace {
@@ -21,6 +22,46 @@ std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
+}
+
+// Encodes into memory through OpenImageIO's IOProxy, so that the file itself is written by
+// writeFileAtomic (every write and the close checked; OIIO's PNG writer does not report a full disk).
+bool encodeImage(const ImageF& image, const std::string& path, bool png, std::vector<unsigned char>& bytes,
+                 std::string& error) {
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  if (!out || !out->supports("ioproxy") || !out->set_ioproxy(&memory)) {
+    error = "cannot create an image writer: " + OIIO::geterror();
+    return false;
+  }
+  const size_t count = size_t(image.width) * image.height;
+  OIIO::ImageSpec spec(image.width, image.height, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
+  spec.alpha_channel = 3;
+  bool ok = false;
+  if (png) {
+    // Encode linear -> sRGB ourselves (RGB), alpha stays linear.
+    std::vector<uint8_t> codes(count * 4);
+    for (size_t i = 0; i < count; ++i) {
+      const glm::vec4& p = image.pixels[i];
+      codes[i * 4 + 0] = quantize8(linearToSrgb(p.r));
+      codes[i * 4 + 1] = quantize8(linearToSrgb(p.g));
+      codes[i * 4 + 2] = quantize8(linearToSrgb(p.b));
+      codes[i * 4 + 3] = quantize8(p.a);
+    }
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("oiio:UnassociatedAlpha", 1); // our bytes are straight alpha: write them as is
+    ok = out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, codes.data());
+  } else {
+    spec.attribute("compression", "zip");
+    spec.attribute("oiio:ColorSpace", "Linear");
+    ok = out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()); // to half
+  }
+  ok = out->close() && ok;
+  if (!ok || bytes.empty()) {
+    error = "cannot encode the image: " + out->geterror();
+    return false;
+  }
+  return true;
 }
 
 } // namespace
@@ -38,95 +79,58 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
             std::to_string(image.height) + ")";
     return false;
   }
-
-  // Temporary name in the same folder, keeping the extension OpenImageIO picks the format from.
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.parent_path() /
-      ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + target.extension().string());
-  auto fail = [&](const std::string& message) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    error = path + ": " + message;
+  std::vector<unsigned char> bytes;
+  if (!encodeImage(image, path, png, bytes, error)) {
+    error = path + ": " + error;
     return false;
-  };
-
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) return fail("cannot create an image writer: " + OIIO::geterror());
-
-  const size_t count = size_t(image.width) * image.height;
-  OIIO::ImageSpec spec(image.width, image.height, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
-  spec.alpha_channel = 3;
-  bool ok = false;
-  if (png) {
-    // Encode linear -> sRGB ourselves (RGB), alpha stays linear.
-    std::vector<uint8_t> bytes(count * 4);
-    for (size_t i = 0; i < count; ++i) {
-      const glm::vec4& p = image.pixels[i];
-      bytes[i * 4 + 0] = quantize8(linearToSrgb(p.r));
-      bytes[i * 4 + 1] = quantize8(linearToSrgb(p.g));
-      bytes[i * 4 + 2] = quantize8(linearToSrgb(p.b));
-      bytes[i * 4 + 3] = quantize8(p.a);
-    }
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    spec.attribute("oiio:UnassociatedAlpha", 1); // our bytes are straight alpha: write them as is
-    if (!out->open(tmp.string(), spec)) return fail("cannot open for writing: " + out->geterror());
-    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-  } else {
-    spec.attribute("compression", "zip");
-    spec.attribute("oiio:ColorSpace", "Linear");
-    if (!out->open(tmp.string(), spec)) return fail("cannot open for writing: " + out->geterror());
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()); // converted to half
   }
-  if (!ok) {
-    const std::string message = out->geterror();
-    out->close();
-    return fail("write failed: " + message);
-  }
-  if (!out->close()) return fail("close failed: " + out->geterror());
-  out.reset();
+  return writeFileAtomic(path, bytes.data(), bytes.size(), error);
+}
 
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) return fail("cannot rename " + tmp.string() + " into place: " + ec.message());
+bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& path, int maxSide, const char* what,
+                     bool straightAlpha, std::string& error) {
+  if (!checkInputFile(path, what, error)) return false;
+  OIIO::ImageSpec config;
+  if (straightAlpha) config.attribute("oiio:UnassociatedAlpha", 1);
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
+  if (!in) {
+    error = path + ": cannot open " + what + ": " + OIIO::geterror();
+    return false;
+  }
+  // The header's claims, checked before any allocation: a 68-byte PNG may say 100000 x 100000.
+  const OIIO::ImageSpec& spec = in->spec();
+  const int w = spec.width, h = spec.height, nc = std::min(spec.nchannels, 4);
+  if (w < 1 || h < 1 || w > maxSide || h > maxSide || nc < 1 || spec.depth > 1 || spec.deep) {
+    error = path + ": the header describes a " + std::to_string(w) + " x " + std::to_string(h) + " image with " +
+            std::to_string(spec.nchannels) + " channel(s)" + (spec.depth > 1 || spec.deep ? " (3D or deep)" : "") +
+            "; a " + what + " must be 2D, 1 to " + std::to_string(maxSide) + " pixels a side";
+    return false;
+  }
+  format.integer = !spec.format.is_floating_point();
+  format.eightBit = spec.format.basetype == OIIO::TypeDesc::UINT8;
+  // Not value-initialised: a file whose data ends early fails in read_image before the pages are touched.
+  std::unique_ptr<float[]> data(new float[size_t(w) * size_t(h) * size_t(nc)]);
+  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.get())) {
+    error = path + ": cannot read " + what + ": " + in->geterror();
+    return false;
+  }
+  in->close();
+  image = makeImage(w, h, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    const float* p = &data[i * size_t(nc)];
+    if (nc <= 2) // grey (+ alpha)
+      image.pixels[i] = glm::vec4(p[0], p[0], p[0], nc == 2 ? p[1] : 1.0f);
+    else
+      image.pixels[i] = glm::vec4(p[0], p[1], p[2], nc == 4 ? p[3] : 1.0f);
+  }
   return true;
 }
 
 bool readImage(ImageF& image, const std::string& path, std::string& error) {
-  // Keep PNG alpha unassociated (OIIO would premultiply on read by default).
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    error = path + ": cannot open: " + OIIO::geterror();
-    return false;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  if (w <= 0 || h <= 0 || nc <= 0) {
-    error = path + ": empty image";
-    return false;
-  }
-  const bool integer = !spec.format.is_floating_point();
-  std::vector<float> data(size_t(w) * h * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data())) {
-    error = path + ": read failed: " + in->geterror();
-    return false;
-  }
-  in->close();
-
-  const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (nc == 2 || nc >= 4 ? nc - 1 : -1);
-  image = makeImage(w, h, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-  for (size_t i = 0; i < image.pixels.size(); ++i) {
-    const float* p = &data[i * nc];
-    glm::vec4 v(0.0f, 0.0f, 0.0f, 1.0f);
-    const int colour = (nc <= 2) ? 1 : 3; // grey or RGB
-    for (int c = 0; c < 3; ++c) {
-      const float x = p[colour == 1 ? 0 : c];
-      v[c] = integer ? srgbToLinear(x) : x;
-    }
-    if (alpha >= 0) v.a = p[alpha];
-    image.pixels[i] = v;
-  }
+  ImageFileFormat format;
+  if (!readImagePixels(image, format, path, kMaxOutputSize, "image file", true, error)) return false;
+  if (format.integer) // sRGB-encoded colour; alpha is linear
+    for (glm::vec4& p : image.pixels) p = glm::vec4(srgbToLinear(p.r), srgbToLinear(p.g), srgbToLinear(p.b), p.a);
   return true;
 }
 

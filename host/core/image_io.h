@@ -11,16 +11,33 @@
 ///   .png  8-bit RGBA, RGB encoded linear -> sRGB (IEC 61966-2-1 curve, round to nearest),
 ///         alpha stored linearly; values are clamped to [0, 1], NaN becomes 0;
 ///   .exr  linear half-float RGBA (zip compression).
-/// The file is written to a temporary name in the same folder ("<dir>/.<name>.tmp<pid><ext>")
-/// and renamed over `path` once complete, so a failure never leaves a half-written file (the
-/// temporary is removed). Returns false with a message naming the path on any error, including
-/// an unknown extension or an empty image.
+/// The file is encoded in memory and written with writeFileAtomic (core/files.h): `path` holds the
+/// whole new image or its old content, never a part (a full disk is an error, not a short file).
+/// Returns false with a message naming the path on any error, including an unknown extension or
+/// an empty image.
 bool writeImage(const ImageF& image, const std::string& path, std::string& error);
+
+/// What an image file stores, as readImagePixels found it.
+struct ImageFileFormat {
+  bool integer = false; // integer samples (8- or 16-bit PNG...): sRGB-encoded where colour
+  bool eightBit = false;
+};
+
+/// Reads the first four channels of an image file as float RGBA, as stored (no colour decode):
+/// grey is expanded to RGB, a missing alpha becomes 1. Before anything is allocated the path
+/// must be a regular file (checkInputFile: a FIFO or device is refused unopened) and the header
+/// (OpenImageIO's ImageSpec) must describe a 2D image of 1..maxSide pixels a side: a file that
+/// claims 100000 x 100000 is refused from its header. `what` names the file in errors
+/// ("texture file"). straightAlpha keeps a PNG's alpha unassociated (OpenImageIO premultiplies
+/// on read by default).
+bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& path, int maxSide, const char* what,
+                     bool straightAlpha, std::string& error);
 
 /// Reads an image file back as linear-float RGBA (mainly for tests): 8-bit and 16-bit integer
 /// files (PNG) are decoded from sRGB to linear (alpha kept linear), float files (EXR) are taken
-/// as linear. Grey images are expanded to RGB, a missing alpha becomes 1.
-/// Returns false with a message naming the path on error.
+/// as linear. Grey images are expanded to RGB, a missing alpha becomes 1. Sides up to
+/// kMaxOutputSize (core/scene.h), the largest image texfilter writes. Returns false with a
+/// message naming the path on error.
 bool readImage(ImageF& image, const std::string& path, std::string& error);
 
 /// An OpenImageIO view of an ImageF's pixels (4 float channels), without a copy: valid while the

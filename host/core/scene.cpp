@@ -2,18 +2,17 @@
 // (core/toml_read.h); the triangles and the camera matrix are core/geometry.cpp's.
 #include "core/scene.h"
 
+#include "core/files.h"
 #include "core/toml_read.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace toml_read;
 
 namespace {
 
-constexpr int kMaxOutputSize = 16384;
-constexpr int kMaxTextureSize = 8192;
 constexpr int kMinSegments = 3;
 constexpr int kMaxSegments = 4096;
 
@@ -27,7 +26,17 @@ bool parseOutput(ParseContext& ctx, const toml::table& t, Scene& scene) {
   return true;
 }
 
-bool parseCamera(ParseContext& ctx, const toml::table& t, CameraDesc& cam) {
+// "reaches 7.07e+06 from the origin: ..." for positions beyond kMaxCoordinate.
+std::string tooFarMessage(double distance) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "reaches %.3g from the origin; positions must lie within %.0f (2^20), where float still "
+                "resolves them finely enough for the rasteriser's clipping",
+                distance, double(kMaxCoordinate));
+  return text;
+}
+
+bool parseCamera(ParseContext& ctx, const toml::table& t, CameraDesc& cam, float aspect) {
   if (!checkKeys(ctx, t, "[camera]",
                  {"eye", "target", "up", "projection", "fov_y_deg", "ortho_height", "near", "far"}))
     return false;
@@ -42,18 +51,12 @@ bool parseCamera(ParseContext& ctx, const toml::table& t, CameraDesc& cam) {
     return false;
   if (cam.eye == cam.target)
     return fail(ctx, lineOf(*target, tableLine), keyValue("[camera] target", *target) + ": must differ from eye");
+  if (glm::length(cam.eye) > kMaxCoordinate)
+    return fail(ctx, lineOf(*eye, tableLine), keyValue("[camera] eye", *eye) + ": " + tooFarMessage(glm::length(cam.eye)));
 
   const toml::node* up = t.get("up");
   if (up && !readVec3(ctx, *up, "[camera] up", cam.up))
     return false;
-  // up must have a component across the view direction, or lookAt has no defined roll.
-  glm::vec3 dir = glm::normalize(cam.target - cam.eye);
-  float upLength = glm::length(cam.up);
-  if (!(upLength > 0.0f) || glm::length(glm::cross(dir, cam.up / upLength)) < 1e-4f) {
-    int line = up ? lineOf(*up, tableLine) : tableLine;
-    return fail(ctx, line, "[camera] up: must be non-zero and not parallel to the view direction (target - eye)");
-  }
-
   if (auto n = t.get("projection")) {
     int index = 0;
     if (!readEnum(ctx, *n, "[camera] projection", {"perspective", "orthographic"}, index))
@@ -81,6 +84,14 @@ bool parseCamera(ParseContext& ctx, const toml::table& t, CameraDesc& cam) {
     const toml::node* at = farNode ? farNode : nearNode;
     return fail(ctx, lineOf(*at, tableLine), keyValue(farNode ? "[camera] far" : "[camera] near", *at) +
                                                  ": must satisfy 0 < near < far");
+  }
+  // What the renderer computes from these, in float: a direction, a roll, a projection.
+  const char* key = "";
+  std::string problem = cameraProblem(cam, aspect, key);
+  if (!problem.empty()) {
+    const toml::node* n = t.get(key);
+    std::string what = std::string("[camera] ") + key;
+    return fail(ctx, n ? lineOf(*n, tableLine) : tableLine, (n ? keyValue(what, *n) : what) + ": " + problem);
   }
   return true;
 }
@@ -141,10 +152,13 @@ bool parseTexture(ParseContext& ctx, const toml::table& t, TextureDesc& tex) {
     std::filesystem::path resolved = std::filesystem::path(ctx.source).parent_path() / relative;
     std::error_code ec;
     resolved = std::filesystem::absolute(resolved, ec).lexically_normal();
-    std::ifstream probe(resolved, std::ios::binary);
-    if (relative.empty() || !std::filesystem::is_regular_file(resolved, ec) || !probe)
-      return fail(ctx, lineOf(*n, tableLine), keyValue("[texture] path", *n) + ": cannot read texture file " +
-                                                  resolved.string());
+    std::string problem;
+    if (relative.empty())
+      problem = "an empty path";
+    else
+      checkInputFile(resolved.string(), "texture file", problem); // a FIFO is refused, not opened
+    if (!problem.empty())
+      return fail(ctx, lineOf(*n, tableLine), keyValue("[texture] path", *n) + ": " + problem);
     tex.path = resolved.string();
   }
   return true;
@@ -239,6 +253,14 @@ bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& m
     return false;
   if (auto n = t->get("segments"); n && !readInt(ctx, *n, key("segments"), kMinSegments, kMaxSegments, mesh.segments))
     return false;
+  // Geometry that float can hold for the rasteriser (measured on lavapipe: a plane of size 2e6
+  // seen with far = 1000 draws over the sky, one of 3e6 draws nothing).
+  std::vector<Vertex> triangles;
+  appendMeshTriangles(triangles, mesh);
+  double reach = 0.0;
+  for (const Vertex& v : triangles) reach = std::max(reach, double(glm::length(glm::dvec3(v.position))));
+  if (!(reach <= double(kMaxCoordinate)))
+    return fail(ctx, tableLine, prefix + ": " + tooFarMessage(reach));
   return true;
 }
 
@@ -263,7 +285,7 @@ bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
     return false;
   if (!camera)
     return fail(ctx, 1, "missing required table [camera]");
-  if (!parseCamera(ctx, *camera, scene.camera))
+  if (!parseCamera(ctx, *camera, scene.camera, float(scene.width) / float(scene.height)))
     return false;
   if (!texture)
     return fail(ctx, 1, "missing required table [texture]");
@@ -307,16 +329,7 @@ bool parseScene(Scene& scene, const std::string& text, const std::string& source
 }
 
 bool loadScene(Scene& scene, const std::string& path, std::string& error) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    error = path + ": cannot read scene file";
-    return false;
-  }
-  std::stringstream text;
-  text << file.rdbuf();
-  if (file.bad()) {
-    error = path + ": cannot read scene file";
-    return false;
-  }
-  return parseScene(scene, text.str(), path, error);
+  std::string text; // bounded: /dev/zero or a FIFO is refused, a huge file is not read in full
+  if (!readFileBounded(path, "scene file", kMaxSceneBytes, text, error)) return false;
+  return parseScene(scene, text, path, error);
 }

@@ -3,8 +3,20 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <string>
 #include <vector>
+
+/// Limits of scene values (and of texture files): textures up to 8192 x 8192 (a float ripmap of
+/// that is already 4 GiB), outputs up to 16384 x 16384 (Vulkan's common maxImageDimension2D).
+/// Positions (mesh vertices, the eye) lie within kMaxCoordinate = 2^20 of the origin: there a
+/// float's spacing is 1/8, and the rasteriser clips triangles against the near and far planes in
+/// float (beyond, measured on lavapipe, a large plane misdraws or vanishes). Scene files are at
+/// most kMaxSceneBytes (they are a few kB).
+constexpr int kMaxTextureSize = 8192;
+constexpr int kMaxOutputSize = 16384;
+constexpr float kMaxCoordinate = 1048576.0f;
+constexpr size_t kMaxSceneBytes = 1 << 20;
 
 enum class TextureKind { Checker, Zoneplate, Miplevels, File };
 enum class WrapMode { Repeat = 0, Clamp = 1, Mirror = 2 }; // values match shared.h kWrap*
@@ -83,3 +95,11 @@ void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh);
 
 /// World -> clip matrix for the camera at the given aspect ratio (Vulkan clip space: y down, z in [0,1]).
 glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect);
+
+/// What makes a camera unusable at this aspect ratio (width / height), computed in float as
+/// cameraViewProj does, or "" when there is nothing: the view direction target - eye must
+/// normalise, up must normalise and not be parallel to it, the projection's scale (1 / tan of
+/// half fov_y_deg, or 2 / ortho_height) must be finite and non-zero, near and far must give a
+/// finite depth mapping, and the whole matrix must be finite. `key` is set to the [camera] key
+/// the problem is about (for its file:line).
+std::string cameraProblem(const CameraDesc& camera, float aspect, const char*& key);

@@ -1,7 +1,7 @@
 // textures.cpp — procedural textures, image files (OpenImageIO), mip chains and ripmaps, in linear float.
 #include "core/textures.h"
 
-#include <OpenImageIO/imageio.h>
+#include "core/image_io.h"
 
 #include <algorithm>
 #include <cassert>
@@ -164,42 +164,12 @@ ImageF makeProceduralBase(const TextureDesc& desc) {
 }
 
 bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, std::string& error) {
-  auto input = OIIO::ImageInput::open(path);
-  if (!input) {
-    error = path + ": cannot open image: " + OIIO::geterror();
-    return false;
-  }
-  const OIIO::ImageSpec& spec = input->spec();
-  int width = spec.width, height = spec.height, channels = spec.nchannels;
-  if (width < 1 || height < 1 || channels < 1 || spec.depth > 1 || spec.deep) {
-    error = path + ": unsupported image (size " + std::to_string(width) + "x" + std::to_string(height) + ", " +
-            std::to_string(channels) + " channels)";
-    return false;
-  }
-  std::vector<float> data(size_t(width) * size_t(height) * size_t(channels));
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data())) {
-    error = path + ": cannot read image: " + input->geterror();
-    return false;
-  }
-  bool isFloat = spec.format.is_floating_point();
-  bool is8Bit = spec.format.basetype == OIIO::TypeDesc::UINT8;
+  ImageFileFormat file;
+  if (!readImagePixels(image, file, path, kMaxTextureSize, "texture file", false, error)) return false;
   // Integer data with srgb set is sRGB-encoded; float data is linear.
-  bool decode = srgb && !isFloat;
-  format = is8Bit ? (srgb ? TexelFormat::Srgb8 : TexelFormat::Unorm8) : TexelFormat::Float32;
-
-  image = makeImage(width, height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-  for (size_t i = 0; i < image.pixels.size(); ++i) {
-    const float* p = &data[i * size_t(channels)];
-    glm::vec4 texel(0.0f, 0.0f, 0.0f, 1.0f);
-    if (channels <= 2) { // grey (+ alpha)
-      texel = glm::vec4(p[0], p[0], p[0], channels == 2 ? p[1] : 1.0f);
-    } else {
-      texel = glm::vec4(p[0], p[1], p[2], channels >= 4 ? p[3] : 1.0f);
-    }
-    if (decode) // alpha is never sRGB-encoded
-      texel = glm::vec4(srgbToLinear(texel.r), srgbToLinear(texel.g), srgbToLinear(texel.b), texel.a);
-    image.pixels[i] = texel;
-  }
+  format = file.eightBit ? (srgb ? TexelFormat::Srgb8 : TexelFormat::Unorm8) : TexelFormat::Float32;
+  if (srgb && file.integer) // alpha is never sRGB-encoded
+    for (glm::vec4& t : image.pixels) t = glm::vec4(srgbToLinear(t.r), srgbToLinear(t.g), srgbToLinear(t.b), t.a);
   return true;
 }
 

@@ -56,7 +56,9 @@ ImageF makeProceduralBase(const TextureDesc& desc);
 glm::vec4 miplevelColor(int level);
 
 /// Loads an image file with OpenImageIO (PNG, JPEG, EXR, TIFF...). 8-bit sources with srgb set are
-/// decoded from sRGB; float sources are taken as linear. Returns false with a message on error.
+/// decoded from sRGB; float sources are taken as linear. The file is checked before it is opened
+/// and its header before anything is allocated (readImagePixels, core/image_io.h): at most
+/// kMaxTextureSize a side. Returns false with a message naming the path on error.
 bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, std::string& error);
 
 /// Number of mip levels of a w x h texture down to 1x1: floor(log2(max(w, h))) + 1.

@@ -5,9 +5,23 @@
 #include <cstdlib>
 #include <cstring>
 
+std::string vkResultText(VkResult result) {
+  switch (result) {
+  case VK_ERROR_OUT_OF_HOST_MEMORY: return "VK_ERROR_OUT_OF_HOST_MEMORY (the driver ran out of host memory)";
+  case VK_ERROR_OUT_OF_DEVICE_MEMORY: return "VK_ERROR_OUT_OF_DEVICE_MEMORY (the device is out of memory)";
+  case VK_ERROR_OUT_OF_POOL_MEMORY: return "VK_ERROR_OUT_OF_POOL_MEMORY";
+  case VK_ERROR_DEVICE_LOST: return "VK_ERROR_DEVICE_LOST (the device was lost)";
+  case VK_ERROR_INITIALIZATION_FAILED: return "VK_ERROR_INITIALIZATION_FAILED";
+  case VK_ERROR_FEATURE_NOT_PRESENT: return "VK_ERROR_FEATURE_NOT_PRESENT";
+  case VK_ERROR_FORMAT_NOT_SUPPORTED: return "VK_ERROR_FORMAT_NOT_SUPPORTED";
+  case VK_ERROR_SURFACE_LOST_KHR: return "VK_ERROR_SURFACE_LOST_KHR";
+  case VK_ERROR_OUT_OF_DATE_KHR: return "VK_ERROR_OUT_OF_DATE_KHR";
+  default: return "VkResult " + std::to_string(int(result));
+  }
+}
+
 void vkFatal(const char* call, VkResult result, const char* file, int line) {
-  std::fprintf(stderr, "texfilter: Vulkan error %d in %s (%s:%d)\n", int(result), call, file, line);
-  std::exit(kExitFailure);
+  throw VulkanError("Vulkan error " + vkResultText(result) + " in " + call + " (" + file + ":" + std::to_string(line) + ")");
 }
 
 static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -147,11 +161,16 @@ static bool pickPhysicalDevice(Device& device, const DeviceOptions& options, std
 static void queryProperties(Device& device) {
   device.driver = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
   device.subgroup = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceMaintenance3Properties maintenance3 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
   device.driver.pNext = &device.subgroup;
+  device.subgroup.pNext = &maintenance3;
   VkPhysicalDeviceProperties2 props2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
   props2.pNext = &device.driver;
   vkGetPhysicalDeviceProperties2(device.physical, &props2);
   device.properties = props2.properties;
+  device.subgroup.pNext = nullptr;
+  device.maxAllocationSize = maintenance3.maxMemoryAllocationSize;
+  vkGetPhysicalDeviceMemoryProperties(device.physical, &device.memory);
   bool fragment = device.subgroup.supportedStages & VK_SHADER_STAGE_FRAGMENT_BIT;
   device.quadDerivatives = fragment && (device.subgroup.supportedOperations & VK_SUBGROUP_FEATURE_QUAD_BIT);
   device.subgroupArithmetic = fragment && (device.subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);

@@ -4,6 +4,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,18 @@ enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitNoDevice 
     if (vkCheckResult_ != VK_SUCCESS) vkFatal(#call, vkCheckResult_, __FILE__, __LINE__);       \
   } while (0)
 
-/// Prints the failed call and exits with kExitFailure (a Vulkan error mid-work is not recoverable).
+/// A Vulkan call failed mid-work: not recoverable. Thrown by vkFatal; main reports it and exits
+/// with kExitFailure (staged outputs are discarded on the way: core/files.h).
+struct VulkanError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws a VulkanError naming the call, its result (out-of-memory results are said as such) and
+/// where it was made.
 [[noreturn]] void vkFatal(const char* call, VkResult result, const char* file, int line);
+
+/// "VK_ERROR_OUT_OF_DEVICE_MEMORY (the device is out of memory)", or the number for others.
+std::string vkResultText(VkResult result);
 
 struct DeviceOptions {
   std::string deviceName;                      // substring of the device name; empty: prefer a CPU device
@@ -36,6 +47,8 @@ struct Device {
   VkPhysicalDeviceProperties properties = {};
   VkPhysicalDeviceDriverProperties driver = {};
   VkPhysicalDeviceSubgroupProperties subgroup = {};
+  VkPhysicalDeviceMemoryProperties memory = {};
+  VkDeviceSize maxAllocationSize = 0; // maxMemoryAllocationSize (Vulkan 1.1)
   bool quadDerivatives = false; // subgroup quad operations in fragment shaders (--derivs coarse)
   bool subgroupArithmetic = false; // subgroup arithmetic in fragment shaders (aniso.frag's probe loop)
   bool timestamps = false;

@@ -289,21 +289,46 @@ static void createTargets(Renderer& r) {
   }
 }
 
+/// Everything createRenderer allocates, for checkDeviceMemory before any of it is.
+static std::vector<PlannedAllocation> plannedAllocations(const TextureData& texture, const Ripmap& layout, int width,
+                                                         int height) {
+  const VkDeviceSize pixels = VkDeviceSize(width) * VkDeviceSize(height);
+  const VkDeviceSize textureBytes = mipChainTexels(texture.levels) * texelBytes(texture.format);
+  const VkDeviceSize ripmapBytes = VkDeviceSize(layout.atlas.width) * VkDeviceSize(layout.atlas.height) * texelBytes(texture.format);
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  return {{"texture with its mip chain", textureBytes, false},
+          {"ripmap atlas", ripmapBytes, false},
+          {"upload staging buffer", std::max(textureBytes, ripmapBytes), true},
+          {"colour target " + size, pixels * 16, false},
+          {"stats target " + size, pixels * 8, false},
+          {"depth target " + size, pixels * 4, false},
+          {"readback buffer " + size, pixels * 24, true}};
+}
+
 bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, int height, std::string& error,
                     bool withRipmap) {
+  // The camera at this size's aspect ratio (the scene file was checked at its own).
+  const char* key = "";
+  std::string problem = cameraProblem(scene.camera, float(width) / float(height), key);
+  if (!problem.empty()) {
+    error = scene.path + ": [camera] " + key + " at " + std::to_string(width) + "x" + std::to_string(height) + ": " + problem;
+    return false;
+  }
   TextureData texture;
   if (!buildSceneTexture(texture, scene.texture, error)) return false;
   // Check the sizes before building anything large (the ripmap atlas is about 2w x 2h).
   int maxDim = int(device.properties.limits.maxImageDimension2D);
   const ImageF& base = texture.levels[0];
   Ripmap layout = withRipmap ? ripmapLayout(base.width, base.height) : Ripmap{};
-  int needW = std::max(base.width, layout.atlas.width), needH = std::max(base.height, layout.atlas.height);
+  int needW = std::max({base.width, layout.atlas.width, width}), needH = std::max({base.height, layout.atlas.height, height});
   if (needW > maxDim || needH > maxDim) {
     error = scene.path + ": the texture (" + std::to_string(base.width) + "x" + std::to_string(base.height) +
             (withRipmap ? ", ripmap atlas " + std::to_string(layout.atlas.width) + "x" + std::to_string(layout.atlas.height) : "") +
+            ") or the image (" + std::to_string(width) + "x" + std::to_string(height) +
             ") is larger than this device's maxImageDimension2D " + std::to_string(maxDim);
     return false;
   }
+  if (!checkDeviceMemory(device, plannedAllocations(texture, layout, width, height), error)) return false;
   // Without the ripmap a 1x1 stand-in keeps the descriptor set valid.
   Ripmap ripmap = withRipmap ? buildRipmap(base) : Ripmap{makeImage(1, 1, glm::vec4(0.0f))};
   r.device = &device;
@@ -449,6 +474,12 @@ static double medianDrawMs(const Renderer& r, int frames) {
 /// What the device or the renderer cannot do for this filter and these settings, as an error.
 static bool checkFilterSupported(const Renderer& r, const FilterInfo& filter, const RenderSettings& settings,
                                  std::string& error) {
+  // NaN would pass the range checks of the callers' options and reach the shaders.
+  if (!std::isfinite(settings.lodBias) || !std::isfinite(settings.maxAniso) || !(settings.maxAniso >= 1.0f)) {
+    error = "lod bias " + std::to_string(settings.lodBias) + " / max aniso " + std::to_string(settings.maxAniso) +
+            ": must be finite, and max aniso >= 1";
+    return false;
+  }
   if (filter.manual && settings.derivMode == tf::kDerivsCoarse && !r.device->quadDerivatives) {
     error = "--derivs coarse needs subgroup quad operations in fragment shaders, which this device lacks";
     return false;

@@ -3,14 +3,77 @@
 #include "gpu/resources.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
-static uint32_t findMemoryType(const Device& device, uint32_t typeBits, VkMemoryPropertyFlags flags) {
-  VkPhysicalDeviceMemoryProperties props;
-  vkGetPhysicalDeviceMemoryProperties(device.physical, &props);
+static constexpr VkMemoryPropertyFlags kHostVisible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+/// The first memory type allowed by typeBits with all of flags, or -1.
+static int memoryTypeIndex(const Device& device, uint32_t typeBits, VkMemoryPropertyFlags flags) {
+  const VkPhysicalDeviceMemoryProperties& props = device.memory;
   for (uint32_t i = 0; i < props.memoryTypeCount; ++i)
-    if ((typeBits & (1u << i)) && (props.memoryTypes[i].propertyFlags & flags) == flags) return i;
-  vkFatal("findMemoryType", VK_ERROR_OUT_OF_DEVICE_MEMORY, __FILE__, __LINE__);
+    if ((typeBits & (1u << i)) && (props.memoryTypes[i].propertyFlags & flags) == flags) return int(i);
+  return -1;
+}
+
+static uint32_t findMemoryType(const Device& device, uint32_t typeBits, VkMemoryPropertyFlags flags) {
+  int index = memoryTypeIndex(device, typeBits, flags);
+  if (index < 0) throw VulkanError("no memory type of this device fits the resource (flags " + std::to_string(flags) + ")");
+  return uint32_t(index);
+}
+
+std::string formatBytes(VkDeviceSize bytes) {
+  char text[64];
+  if (bytes >= (VkDeviceSize(1) << 30)) std::snprintf(text, sizeof text, "%.2f GiB", double(bytes) / double(1 << 30));
+  else if (bytes >= (VkDeviceSize(1) << 20)) std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1 << 20));
+  else std::snprintf(text, sizeof text, "%llu bytes", (unsigned long long)bytes);
+  return text;
+}
+
+bool checkDeviceMemory(const Device& device, const std::vector<PlannedAllocation>& plan, std::string& error) {
+  const VkDeviceSize maxAllocation = device.maxAllocationSize ? device.maxAllocationSize : ~VkDeviceSize(0);
+  std::vector<VkDeviceSize> heapUse(device.memory.memoryHeapCount, 0);
+  std::vector<std::string> heapItems(device.memory.memoryHeapCount);
+  for (const PlannedAllocation& a : plan) {
+    if (a.bytes > maxAllocation) {
+      error = "out of device memory: the " + a.what + " needs " + formatBytes(a.bytes) +
+              " in one allocation; this device allows at most " + formatBytes(maxAllocation) +
+              " per allocation (maxMemoryAllocationSize)";
+      return false;
+    }
+    int type = memoryTypeIndex(device, ~0u, a.hostVisible ? kHostVisible : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+    if (type < 0) continue; // createImage / createBuffer say so
+    uint32_t heap = device.memory.memoryTypes[type].heapIndex;
+    heapUse[heap] += a.bytes;
+    heapItems[heap] += (heapItems[heap].empty() ? "" : ", ") + a.what + " " + formatBytes(a.bytes);
+  }
+  for (uint32_t heap = 0; heap < device.memory.memoryHeapCount; ++heap) {
+    if (heapUse[heap] <= device.memory.memoryHeaps[heap].size) continue;
+    error = "out of device memory: this needs " + formatBytes(heapUse[heap]) + " of memory heap " + std::to_string(heap) +
+            " (" + heapItems[heap] + "); the heap has " + formatBytes(device.memory.memoryHeaps[heap].size);
+    return false;
+  }
+  return true;
+}
+
+/// Allocates and binds memory for a resource; an out-of-memory result is said with the size asked.
+static VkDeviceMemory allocateMemory(const Device& device, const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) {
+  VkMemoryAllocateInfo alloc = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, flags);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkResult result = vkAllocateMemory(device.device, &alloc, nullptr, &memory);
+  if (result != VK_SUCCESS) {
+    uint32_t heap = device.memory.memoryTypes[alloc.memoryTypeIndex].heapIndex;
+    throw VulkanError("allocating " + formatBytes(req.size) + " of device memory (heap " + std::to_string(heap) + ", " +
+                      formatBytes(device.memory.memoryHeaps[heap].size) + ") failed: " + vkResultText(result));
+  }
+  return memory;
+}
+
+static void checkBind(VkResult result, const char* call, VkDeviceSize size) {
+  if (result != VK_SUCCESS)
+    throw VulkanError(std::string(call) + " of " + formatBytes(size) + " failed: " + vkResultText(result));
 }
 
 void createBuffer(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible) {
@@ -21,13 +84,8 @@ void createBuffer(Buffer& buffer, const Device& device, VkDeviceSize size, VkBuf
 
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(device.device, buffer.buffer, &req);
-  VkMemoryPropertyFlags flags = hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                            : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-  VkMemoryAllocateInfo alloc = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, flags);
-  VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &buffer.memory));
-  VK_CHECK(vkBindBufferMemory(device.device, buffer.buffer, buffer.memory, 0));
+  buffer.memory = allocateMemory(device, req, hostVisible ? kHostVisible : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+  checkBind(vkBindBufferMemory(device.device, buffer.buffer, buffer.memory, 0), "vkBindBufferMemory", req.size);
   if (hostVisible) VK_CHECK(vkMapMemory(device.device, buffer.memory, 0, size, 0, &buffer.mapped));
 }
 
@@ -53,11 +111,8 @@ void createImage(Image& image, const Device& device, uint32_t width, uint32_t he
 
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device.device, image.image, &req);
-  VkMemoryAllocateInfo alloc = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = findMemoryType(device, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkAllocateMemory(device.device, &alloc, nullptr, &image.memory));
-  VK_CHECK(vkBindImageMemory(device.device, image.image, image.memory, 0));
+  image.memory = allocateMemory(device, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  checkBind(vkBindImageMemory(device.device, image.image, image.memory, 0), "vkBindImageMemory", req.size);
 
   VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = image.image;

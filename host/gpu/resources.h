@@ -4,6 +4,9 @@
 #include "gpu/device.h"
 #include "core/textures.h"
 
+#include <string>
+#include <vector>
+
 struct Buffer {
   VkBuffer buffer = VK_NULL_HANDLE;
   VkDeviceMemory memory = VK_NULL_HANDLE;
@@ -16,6 +19,21 @@ struct Image {
   VkImageView view = VK_NULL_HANDLE;
   uint32_t width = 0, height = 0, levels = 1;
 };
+
+/// One allocation planned before any is made (checkDeviceMemory).
+struct PlannedAllocation {
+  std::string what;         // "colour target 16384x16384"
+  VkDeviceSize bytes = 0;
+  bool hostVisible = false; // a mapped buffer (readback, upload staging); else device-local
+};
+
+/// Checks planned allocations against what the device allows, before anything is allocated: each
+/// at most maxMemoryAllocationSize, and together at most the size of every memory heap they fall
+/// in. The error says what was asked (sizes of the items and the total) and what the device allows.
+bool checkDeviceMemory(const Device& device, const std::vector<PlannedAllocation>& plan, std::string& error);
+
+/// "1.50 GiB", "12.0 MiB", "512 bytes".
+std::string formatBytes(VkDeviceSize bytes);
 
 /// Creates a buffer; hostVisible buffers are host-coherent and persistently mapped.
 void createBuffer(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);

@@ -1,5 +1,6 @@
 // test_scene.cpp — scene parsing, its errors (file:line), mesh triangles and the camera matrix.
 #include "core/scene.h"
+#include "../fuzz/mutate.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sys/stat.h>
 #include <sstream>
 #include <vector>
 
@@ -326,58 +328,83 @@ TEST(SceneErrors, LoadSceneNamesFileAndLine) {
   std::filesystem::remove_all(dir);
 }
 
+// Cameras the renderer cannot use, though every number is finite: each is a file:line error naming
+// the key, not an all-black image.
+TEST(SceneErrors, DegenerateCameras) {
+  auto camera = [](const std::string& lines) {
+    return "name = \"t\"\n[camera]\n" + lines + "[texture]\nkind = \"checker\"\n[[mesh]]\nkind = \"plane\"\n";
+  };
+  // eye and target differ by 1e-30: the difference's length underflows, it does not normalise.
+  expectError(camera("eye = [1e-30, 0, 0]\ntarget = [0, 0, 0]\n"), 4, "the view direction target - eye does not normalise");
+  // 1 / tan(fov / 2) overflows float.
+  expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nfov_y_deg = 1e-37\n"), 5,
+              "[camera] fov_y_deg = 1.0000000000000001e-37: the projection's scale 1 / tan(fov_y_deg / 2) is not a finite");
+  // 2 / ortho_height overflows; a huge height makes the width overflow at 16:9.
+  expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nprojection = \"orthographic\"\northo_height = 1e-45\n"), 6,
+              "[camera] ortho_height = 1");
+  expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nprojection = \"orthographic\"\northo_height = 3e38\n"), 6,
+              "the projection's scale 2 / ortho_height");
+  // up: too small to normalise, or along the view direction (also by default: looking straight down).
+  expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nup = [0, 1e-30, 0]\n"), 5, "[camera] up = [ 0, 1e-30, 0 ]: must be a non-zero direction");
+  expectError(camera("eye = [0, 5, 0]\ntarget = [0, 0, 0]\n"), 2, "[camera] up: must not be parallel");
+  // near * far overflows float in the depth mapping.
+  expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nnear = 1e30\nfar = 3e38\n"), 6,
+              "near and far do not give a finite depth mapping");
+  // An eye beyond what float resolves for the rasteriser.
+  expectError(camera("eye = [0, 1, 4e6]\ntarget = [0, 0, 0]\n"), 3, "reaches 4e+06 from the origin");
+}
+
+TEST(SceneErrors, GeometryBeyondFloatPrecision) {
+  // A plane of size 1e7 reaches 7.07e6 from the origin (its corners): it used to render all black.
+  expectError(std::string(kMinimal) + "size = 1e7\n", 8, "[[mesh]] #1 (\"plane\"): reaches 7.07e+06 from the origin");
+  expectError(std::string(kMinimal) + "[[mesh]]\nkind = \"quad\"\ncenter = [0, 0, -2e6]\n", 10,
+              "[[mesh]] #2 (\"quad\"): reaches 2e+06");
+  expectError(std::string(kMinimal) + "[[mesh]]\nkind = \"cylinder\"\nradius = 3e6\n", 10, "[[mesh]] #2 (\"cylinder\"): reaches 3e+06");
+  // Just inside the limit is accepted: a plane whose corners are 1e6 from the origin.
+  Scene scene;
+  std::string error;
+  EXPECT_TRUE(parseScene(scene, std::string(kMinimal) + "size = 1414213\n", "ok.toml", error)) << error;
+}
+
+// A scene path that is not a regular file is refused before it is opened (a FIFO would block,
+// /dev/zero would be read until memory runs out), and so is one over kMaxSceneBytes.
+TEST(SceneLoad, SpecialFilesAndHugeFilesAreRefused) {
+  const std::filesystem::path dir = testTempDir("texfilter-scene-special");
+  Scene scene;
+  std::string error;
+  EXPECT_FALSE(loadScene(scene, dir.string(), error));
+  EXPECT_EQ(error, dir.string() + ": is a folder, not a scene file");
+  EXPECT_FALSE(loadScene(scene, "/dev/zero", error));
+  EXPECT_EQ(error, "/dev/zero: is a device, not a scene file");
+  const std::filesystem::path fifo = dir / "fifo.toml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_FALSE(loadScene(scene, fifo.string(), error));
+  EXPECT_EQ(error, fifo.string() + ": is a FIFO (named pipe), not a scene file");
+  const std::filesystem::path huge = dir / "huge.toml";
+  std::ofstream(huge) << kMinimal << std::string(kMaxSceneBytes, '#');
+  EXPECT_FALSE(loadScene(scene, huge.string(), error));
+  EXPECT_NE(error.find("larger than 1048576 bytes"), std::string::npos) << error;
+  // A texture path that is a FIFO is refused at parse time, unopened.
+  std::string text = kMinimal;
+  text.replace(text.find("kind = \"checker\""), 16, "kind = \"file\"\npath = \"fifo.toml\"");
+  const std::filesystem::path withFifo = dir / "fifo-texture.toml";
+  std::ofstream(withFifo) << text;
+  EXPECT_FALSE(loadScene(scene, withFifo.string(), error));
+  EXPECT_EQ(error, withFifo.string() + ":7: [texture] path = \"fifo.toml\": " + fifo.string() +
+                       ": is a FIFO (named pipe), not a texture file");
+  std::filesystem::remove_all(dir);
+}
+
 // Deterministic fuzzing: mutate the shipped scenes 1000 times; parseScene must return (true, or false
 // with "source:line: message") and never crash or throw.
 TEST(SceneFuzz, MutatedScenesNeverCrash) {
-  std::vector<std::string> texts;
-  for (const std::string& name : shippedScenes())
-    texts.push_back(readText(scenePath(name)));
+  std::vector<std::string> texts = fuzz::shippedSceneTexts(TEXFILTER_SOURCE_DIR);
   ASSERT_FALSE(texts.empty());
-  const char* replacements[] = {"1e400", "-1", "-0.0", "nan", "inf", "-inf", "\"x\"", "true", "[]",
-                                "99999999999999999999", "0", "{}", "[1, [2]]", "1979-05-27", "\"\""};
-  const char bytes[] = "[]{}=\"'#.,\n\t 0123456789-+eE_abc\\\x01\xff";
-  uint64_t state = 0x9E3779B97F4A7C15ull;
-  auto next = [&](uint64_t n) { // xorshift64*: the same sequence on every run
-    state ^= state >> 12;
-    state ^= state << 25;
-    state ^= state >> 27;
-    return (state * 0x2545F4914F6CDD1Dull >> 33) % n;
-  };
+  fuzz::Random random(0x9E3779B97F4A7C15ull);
   std::regex prefix(R"(^fuzz\.toml:[0-9]+: .+)");
   int accepted = 0;
   for (int iteration = 0; iteration < 1000; ++iteration) {
-    std::string text = texts[next(texts.size())];
-    int mutations = 1 + int(next(4));
-    for (int m = 0; m < mutations && !text.empty(); ++m) {
-      size_t at = next(text.size());
-      switch (next(6)) {
-      case 0: text.erase(at, 1 + next(8)); break;                                  // delete characters
-      case 1: text.insert(at, text.substr(at, 1 + next(16))); break;               // duplicate
-      case 2: text[at] = bytes[next(sizeof(bytes) - 1)]; break;                    // replace a character
-      case 3: {                                                                    // swap a number
-        size_t digit = text.find_first_of("0123456789", at);
-        if (digit == std::string::npos)
-          break;
-        size_t end = text.find_first_not_of("0123456789.", digit);
-        text.replace(digit, end - digit, replacements[next(std::size(replacements))]);
-        break;
-      }
-      case 4: {                                                                    // drop a line
-        size_t begin = text.rfind('\n', at);
-        begin = begin == std::string::npos ? 0 : begin;
-        size_t end = text.find('\n', at);
-        text.erase(begin, end == std::string::npos ? std::string::npos : end - begin);
-        break;
-      }
-      default: {                                                                   // duplicate a line
-        size_t begin = text.rfind('\n', at);
-        begin = begin == std::string::npos ? 0 : begin;
-        size_t end = text.find('\n', at);
-        text.insert(begin, text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
-        break;
-      }
-      }
-    }
+    std::string text = fuzz::mutate(texts[random.next(texts.size())], random);
     Scene scene;
     std::string error;
     bool ok = false;

@@ -1,10 +1,14 @@
 // test_textures.cpp — procedural textures, image files, mip chains and ripmaps.
 #include "test_util.h"
+#include "core/image_io.h"
 #include "core/textures.h"
 
 #include <OpenImageIO/imageio.h>
 
 #include <gtest/gtest.h>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -229,6 +233,47 @@ TEST(TextureFile, MissingAndGarbageFilesFail) {
   error.clear();
   EXPECT_FALSE(loadImageFile(image, format, garbage.string(), true, error));
   EXPECT_EQ(error.rfind(garbage.string(), 0), 0u) << error;
+  std::filesystem::remove_all(dir);
+}
+
+// The header's size is checked before anything is allocated: a 69-byte PNG that claims
+// 100000 x 100000 used to abort with std::bad_alloc (and 30000 x 30000 took 3.7 GB before failing).
+TEST(TextureFile, HeaderSizeIsCheckedBeforeAllocating) {
+  const std::filesystem::path dir = testTempDir("texfilter-textures-header");
+  const std::filesystem::path huge = dir / "huge.png", big = dir / "big.png";
+  std::ofstream(huge, std::ios::binary) << pngClaimingSize(100000, 100000);
+  std::ofstream(big, std::ios::binary) << pngClaimingSize(30000, 30000);
+  ImageF image;
+  TexelFormat format;
+  std::string error;
+  rusage before = {}, after = {};
+  getrusage(RUSAGE_SELF, &before);
+  EXPECT_FALSE(loadImageFile(image, format, huge.string(), true, error));
+  EXPECT_EQ(error, huge.string() + ": the header describes a 100000 x 100000 image with 3 channel(s); a texture file "
+                                   "must be 2D, 1 to 8192 pixels a side");
+  EXPECT_FALSE(loadImageFile(image, format, big.string(), true, error));
+  EXPECT_NE(error.find("30000 x 30000"), std::string::npos) << error;
+  EXPECT_FALSE(readImage(image, huge.string(), error)); // the test's reader: up to kMaxOutputSize
+  EXPECT_NE(error.find("1 to 16384 pixels a side"), std::string::npos) << error;
+  getrusage(RUSAGE_SELF, &after);
+  // ru_maxrss is in KiB: the peak grew by far less than one such image's first row of floats.
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 64 * 1024);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TextureFile, SpecialFilesAreRefusedUnopened) {
+  const std::filesystem::path dir = testTempDir("texfilter-textures-special");
+  const std::filesystem::path fifo = dir / "fifo.png";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  ImageF image;
+  TexelFormat format;
+  std::string error;
+  EXPECT_FALSE(loadImageFile(image, format, fifo.string(), true, error)); // opening it would block
+  EXPECT_EQ(error, fifo.string() + ": is a FIFO (named pipe), not a texture file");
+  EXPECT_FALSE(loadImageFile(image, format, dir.string(), true, error));
+  EXPECT_EQ(error, dir.string() + ": is a folder, not a texture file");
+  EXPECT_FALSE(readImage(image, "/dev/zero", error));
+  EXPECT_EQ(error, "/dev/zero: is a device, not an image file");
   std::filesystem::remove_all(dir);
 }
 
