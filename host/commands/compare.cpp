@@ -190,38 +190,36 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   std::vector<const FilterInfo*> filters;
   std::string error;
   if (!parseFilterList(filters, c.filters, error)) {
-    std::fprintf(stderr, "texfilter: --filters: %s\n", error.c_str());
+    printError("--filters: " + error);
     return kExitBadInput;
   }
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
-  Scene scene;
-  if (!loadSceneForCommand(scene, c.common)) return kExitBadInput;
   // Nothing appears in DIR until everything is written; a failure (or an exception) discards it all.
   StagedFolder out;
-  if (!beginStagedFolder(out, c.outDir, error)) {
-    std::fprintf(stderr, "texfilter: --out %s\n", error.c_str());
-    return kExitBadInput;
-  }
-  auto fail = [&](int code) {
-    discardStagedFolder(out);
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
-    return code;
+  RendererRequest request;
+  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
+    if (beginStagedFolder(out, c.outDir, error)) return int(kExitOk);
+    printError("--out " + error);
+    return int(kExitBadInput);
   };
-
-  Device device;
-  if (!openDevice(device, deviceName)) { // openDevice has said why
+  RenderSession session;
+  int code = openRenderer(session, c.common, deviceName, request);
+  if (code != kExitOk) {
     discardStagedFolder(out);
-    return kExitNoDevice;
+    return code;
   }
-  Renderer renderer;
-  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error)) return closeDevice(device, fail(kExitBadInput));
+  auto fail = [&](int failure) {
+    discardStagedFolder(out);
+    printError(error);
+    return failure;
+  };
+  Renderer& renderer = session.renderer;
 
   RenderOutput reference;
   std::vector<FilterResult> results;
-  int code = kExitOk;
   if (!renderOne(renderer, *findFilter("supersample"), c.common.settings, 1, reference, error)) {
     code = fail(kExitBadInput);
-  } else if (int bad = checkRenderOutput(reference, scene, error); bad != kExitOk) {
+  } else if (int bad = checkRenderOutput(reference, session.scene, error); bad != kExitOk) {
     code = fail(bad);
   } else {
     progress(c, 1, filters.size() + 1, "supersample", reference.gpuMs,
@@ -230,7 +228,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   }
   if (code == kExitOk) {
     double wall = secondsSince(start);
-    json report = reportJson(scene, renderer, c, results, reference.gpuMs, wall);
+    json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
     if (!writeOutputs(out.staging, reference, results, error) || !writeReport(out.staging + "/report.json", report, error) ||
         !publishStagedFolder(out, error))
       code = fail(kExitFailure);
@@ -239,6 +237,5 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
                    c.outDir.c_str(), results.size(), wall,
                    secondsSince(start));
   }
-  destroyRenderer(renderer);
-  return closeDevice(device, code);
+  return closeRenderer(session, code);
 }

@@ -1,5 +1,5 @@
-// main.cpp — the command line (DESIGN.md "The command line"): filters, info, render, compare,
-// bench, view. Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
+// main.cpp — the command line (docs/cli.md): filters, info, render, compare, bench, view.
+// Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
 #include "commands/bench.h"
 #include "commands/cli.h"
 #include "commands/compare.h"
@@ -61,7 +61,9 @@ static int runFilters() {
 
 static int runInfo(const std::string& deviceName) {
   Device device;
-  if (!openDevice(device, deviceName)) return kExitNoDevice;
+  DeviceOptions options;
+  options.deviceName = deviceName;
+  if (!openDevice(device, options)) return kExitNoDevice;
   printDeviceInfo(device);
   return closeDevice(device, kExitOk);
 }
@@ -73,55 +75,57 @@ struct RenderCommand {
   std::string costOf;
 };
 
-static int runRender(RenderCommand& cmd, const std::string& deviceName) {
+/// The options of render that need no scene: the filter, the output name, --cost-of.
+static bool checkRenderOptions(RenderCommand& cmd, const FilterInfo*& filter) {
   std::string error;
-  const FilterInfo* filter = findFilter(cmd.filter, error);
+  filter = findFilter(cmd.filter, error);
   if (!filter) {
-    std::fprintf(stderr, "texfilter: --filter: %s\n", error.c_str());
-    return kExitBadInput;
+    printError("--filter: " + error);
+    return false;
   }
   if (!hasImageExtension(cmd.out)) {
-    std::fprintf(stderr, "texfilter: --out %s: the name must end in .png (sRGB 8-bit) or .exr (linear half)\n", cmd.out.c_str());
-    return kExitBadInput;
+    printError("--out " + cmd.out + ": the name must end in .png (sRGB 8-bit) or .exr (linear half)");
+    return false;
   }
   if (!checkOutputFile(cmd.out, error)) { // before any work: a missing or read-only folder is bad input
-    std::fprintf(stderr, "texfilter: --out %s\n", error.c_str());
-    return kExitBadInput;
+    printError("--out " + error);
+    return false;
   }
   if (!cmd.costOf.empty()) {
     const FilterInfo* of = findFilter(cmd.costOf);
     if (!of || !(of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso) || of->debug) {
-      std::fprintf(stderr, "texfilter: --cost-of %s: expected trilinear, ripmap, ewa or ewa-approx\n", cmd.costOf.c_str());
-      return kExitBadInput;
+      printError("--cost-of " + cmd.costOf + ": expected trilinear, ripmap, ewa or ewa-approx");
+      return false;
     }
     cmd.common.settings.costOf = of->shaderId;
   }
-  Scene scene;
-  if (!loadSceneForCommand(scene, cmd.common)) return kExitBadInput;
+  return true;
+}
 
-  Device device;
-  if (!openDevice(device, deviceName)) return kExitNoDevice;
-  Renderer renderer;
-  if (!createRenderer(renderer, device, scene, scene.width, scene.height, error, filter->family == FilterFamily::Aniso)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return closeDevice(device, kExitBadInput);
-  }
+static int runRender(RenderCommand& cmd, const std::string& deviceName) {
+  const FilterInfo* filter = nullptr;
+  if (!checkRenderOptions(cmd, filter)) return kExitBadInput;
+  RenderSession session;
+  RendererRequest request;
+  request.withRipmap = filter->family == FilterFamily::Aniso; // the atlas is 4x the texture: only when used
+  int code = openRenderer(session, cmd.common, deviceName, request);
+  if (code != kExitOk) return code;
   RenderOutput output;
-  int code = kExitOk;
-  if (!renderFilter(renderer, *filter, cmd.common.settings, output, error)) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+  std::string error;
+  const Scene& scene = session.scene;
+  if (!renderFilter(session.renderer, *filter, cmd.common.settings, output, error)) {
+    printError(error);
     code = kExitBadInput;
   } else if ((code = checkRenderOutput(output, scene, error)) != kExitOk) {
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    printError(error);
   } else if (!writeImage(output.color, cmd.out, error)) { // a full disk: a failure during work
-    std::fprintf(stderr, "texfilter: %s\n", error.c_str());
+    printError(error);
     code = kExitFailure;
   } else if (cmd.common.settings.time) {
     std::printf("%s %s %dx%d: %.3f ms (median of %d frames)\n", scene.name.c_str(), filter->name, scene.width,
                 scene.height, output.gpuMs, cmd.common.settings.frames);
   }
-  destroyRenderer(renderer);
-  return closeDevice(device, code);
+  return closeRenderer(session, code);
 }
 
 /// On a parse error: when the command line names no command, or one that does not exist, says so
@@ -142,9 +146,9 @@ static bool reportUnknownCommand(const CLI::App& app, int argc, char** argv) {
   }
   if (known) return false;
   if (first.empty())
-    std::fprintf(stderr, "texfilter: a command is required (commands: %s; texfilter --help)\n", names.c_str());
+    printError("a command is required (commands: " + names + "; texfilter --help)");
   else
-    std::fprintf(stderr, "texfilter: unknown command '%s' (commands: %s; texfilter --help)\n", first.c_str(), names.c_str());
+    printError("unknown command '" + first + "' (commands: " + names + "; texfilter --help)");
   return true;
 }
 
@@ -199,7 +203,7 @@ static int runCommands(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    if (!reportUnknownCommand(app, argc, argv)) app.exit(e);
+    if (!reportUnknownCommand(app, argc, argv)) printError(std::string(e.what()) + " (run with --help for more information)");
     return kExitBadInput;
   }
 
@@ -222,15 +226,15 @@ int runCommandLine(int argc, char** argv) {
   try {
     code = runCommands(argc, argv);
   } catch (const VulkanError& e) {
-    std::fprintf(stderr, "texfilter: %s\n", e.what());
+    printError(e.what());
   } catch (const std::bad_alloc& e) {
-    std::fprintf(stderr, "texfilter: out of host memory (%s)\n", e.what());
+    printError(std::string("out of host memory (") + e.what() + ")");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "texfilter: internal error: an exception escaped: %s\n", e.what());
+    printError(std::string("internal error: an exception escaped: ") + e.what());
   }
   // Output on stdout (filters, info, bench tables) is part of the result: a failed write fails.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    std::fprintf(stderr, "texfilter: cannot write to standard output: %s\n", std::strerror(errno));
+    printError(std::string("cannot write to standard output: ") + std::strerror(errno));
     if (code == kExitOk) code = kExitFailure;
   }
   return code;

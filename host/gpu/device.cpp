@@ -1,6 +1,8 @@
 // device.cpp — instance, physical device selection, logical device, validation messenger.
 #include "gpu/device.h"
 
+#include "core/errors.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,7 +34,7 @@ static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityF
   Device* device = static_cast<Device*>(user);
   device->validationMessages++;
   const char* kind = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
-  std::fprintf(stderr, "texfilter: validation %s: %s\n", kind, data->pMessage);
+  printError(std::string("validation ") + kind + ": " + data->pMessage);
   return VK_FALSE;
 }
 
