@@ -19,3 +19,12 @@ if [[ $rc -ne 0 ]]; then
   exit 1
 fi
 ctest --preset default -j2 "$@"
+
+# The same host built with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan, build-asan/,
+# without the viewer: docs/testing.md, "Sanitizers"): its unit and command-line tests, the fuzz
+# test with fewer mutants. Only what those tests run is built.
+echo "test.sh: sanitizer build (preset asan): unit and command-line tests" >&2
+cmake --preset asan >/dev/null
+cmake --build --preset asan --target texfilter texfilter_unit_tests texfilter_command_tests texfilter_fuzz_cli \
+  texfilter_gpu_tests
+ctest --preset asan -j2

@@ -3,7 +3,11 @@
 
 #include "shared.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <new>
 
 bool parseDerivMode(int& mode, const std::string& text, std::string& error) {
   if (text == "fine") { mode = tf::kDerivsFine; return true; }
@@ -101,4 +105,26 @@ int openRenderer(RenderSession& s, CommonOptions& options, const std::string& de
 int closeRenderer(RenderSession& s, int exitCode) {
   destroyRenderer(s.renderer);
   return closeDevice(s.device, exitCode);
+}
+
+int runGuarded(const std::function<int()>& body) {
+  int code = kExitFailure;
+  // Every failure is meant to be an error message and an exit code; an exception reaching here is a
+  // bug (or a Vulkan error mid-work), reported as a failure rather than an abort. Unwinding runs the
+  // destructors on the way, so staged outputs (core/files.h) are discarded.
+  try {
+    code = body();
+  } catch (const VulkanError& e) {
+    printError(e.what());
+  } catch (const std::bad_alloc& e) {
+    printError(std::string("out of host memory (") + e.what() + ")");
+  } catch (const std::exception& e) {
+    printError(std::string("internal error: an exception escaped: ") + e.what());
+  }
+  // Output on stdout (filters, info, bench tables) is part of the result: a failed write fails.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    printError(std::string("cannot write to standard output: ") + std::strerror(errno));
+    if (code == kExitOk) code = kExitFailure;
+  }
+  return code;
 }

@@ -74,6 +74,10 @@ bool hasImageExtension(const std::string& path);
 /// or that code, with the error naming the scene.
 int checkRenderOutput(const RenderOutput& output, const Scene& scene, std::string& error);
 
-/// The whole command line (main.cpp): parses, runs the command, and turns an escaping exception
-/// or a failed write to stdout into kExitFailure with a message. Returns the exit code.
+/// Runs body (a command) and returns its exit code, except that an exception escaping it (a
+/// VulkanError mid-work, std::bad_alloc, any std::exception) is printed and gives kExitFailure, and
+/// so does a failed write to stdout after a command that succeeded.
+int runGuarded(const std::function<int()>& body);
+
+/// The whole command line (main.cpp): parses and runs the command under runGuarded.
 int runCommandLine(int argc, char** argv);

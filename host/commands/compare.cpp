@@ -231,7 +231,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
     json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
     if (!writeOutputs(out.staging, reference, results, error) || !writeReport(out.staging + "/report.json", report, error) ||
         !publishStagedFolder(out, error))
-      code = fail(kExitFailure);
+      code = fail(out.blocked ? kExitBadInput : kExitFailure); // a folder in the way is the user's to move
     else if (!c.quiet)
       std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",
                    c.outDir.c_str(), results.size(), wall,

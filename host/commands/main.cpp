@@ -12,12 +12,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <new>
 
 // CLI::Range lets NaN through (no comparison with NaN is true): every float option uses this.
 static CLI::Validator finiteRange(float lo, float hi) {
@@ -220,24 +217,7 @@ static int runCommands(int argc, char** argv) {
 }
 
 int runCommandLine(int argc, char** argv) {
-  int code = kExitFailure;
-  // Every failure is meant to be an error message and an exit code; an exception reaching here is a
-  // bug (or a Vulkan error mid-work), reported as a failure rather than an abort.
-  try {
-    code = runCommands(argc, argv);
-  } catch (const VulkanError& e) {
-    printError(e.what());
-  } catch (const std::bad_alloc& e) {
-    printError(std::string("out of host memory (") + e.what() + ")");
-  } catch (const std::exception& e) {
-    printError(std::string("internal error: an exception escaped: ") + e.what());
-  }
-  // Output on stdout (filters, info, bench tables) is part of the result: a failed write fails.
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    printError(std::string("cannot write to standard output: ") + std::strerror(errno));
-    if (code == kExitOk) code = kExitFailure;
-  }
-  return code;
+  return runGuarded([&] { return runCommands(argc, argv); });
 }
 
 // The fuzz test (tests/fuzz) runs the command line in forked children of one process, without

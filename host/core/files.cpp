@@ -281,6 +281,7 @@ bool mergeInto(StagedFolder& folder, std::string& error) {
     struct stat st;
     if (::lstat((target / name).c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
       error = (target / name).string() + ": is a folder where a file is to be written; nothing was published";
+      folder.blocked = true;
       return false;
     }
   }

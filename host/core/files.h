@@ -1,7 +1,7 @@
 // files.h — files in and out, safely: input paths checked before they are opened (a FIFO would
 // block, /dev/zero never ends), bounded reads, and outputs that appear whole or not at all.
 // Every command that reads a scene, texture or mesh, or writes an image, report or folder, uses
-// these (docs/robustness.md).
+// these (docs/testing.md, "Hostile input").
 #pragma once
 
 #include <cstddef>
@@ -40,6 +40,7 @@ struct StagedFolder {
   bool stagedBeside = false;           // target did not exist: staging sits beside it, published by one rename
   std::vector<std::string> madeParents; // missing parents of target created here (removed on discard if empty)
   bool published = false;
+  bool blocked = false;                // publishing found a folder where a file goes (bad input, not a disk failure)
 
   StagedFolder() = default;
   StagedFolder(const StagedFolder&) = delete;

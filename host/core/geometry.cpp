@@ -114,7 +114,8 @@ std::string cameraProblem(const CameraDesc& camera, float aspect, const char*& k
   const glm::vec3 up = glm::normalize(camera.up);
   if (!allFinite(up)) return "must be a non-zero direction that normalises in float";
   if (!(glm::length(glm::cross(forward, up)) >= 1e-4f))
-    return "must not be parallel to the view direction (target - eye): the camera's roll would be undefined";
+    return "must be non-zero and not parallel to the view direction (target - eye): the camera's roll would be "
+           "undefined";
   const glm::mat4 proj = cameraProjection(camera, aspect);
   const bool perspective = camera.projection == Projection::Perspective;
   key = perspective ? "fov_y_deg" : "ortho_height";

@@ -26,19 +26,23 @@ struct Random {
   }
 };
 
-/// The texts of scenes/*.toml under `sourceDir`, sorted by name (a new scene is covered at once).
-inline std::vector<std::string> shippedSceneTexts(const std::string& sourceDir, std::vector<std::string>* names = nullptr) {
+/// The paths of scenes/*.toml under `sourceDir`, sorted by name (a new scene is covered at once).
+inline std::vector<std::filesystem::path> shippedScenePaths(const std::string& sourceDir) {
   std::vector<std::filesystem::path> paths;
   for (const auto& entry : std::filesystem::directory_iterator(sourceDir + "/scenes"))
     if (entry.is_regular_file() && entry.path().extension() == ".toml") paths.push_back(entry.path());
   std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+/// The texts of the shipped scenes, in shippedScenePaths' order.
+inline std::vector<std::string> shippedSceneTexts(const std::string& sourceDir) {
   std::vector<std::string> texts;
-  for (const auto& path : paths) {
+  for (const auto& path : shippedScenePaths(sourceDir)) {
     std::ifstream file(path, std::ios::binary);
     std::stringstream text;
     text << file.rdbuf();
     texts.push_back(text.str());
-    if (names) names->push_back(path.stem().string());
   }
   return texts;
 }

@@ -24,17 +24,8 @@ std::string scenePath(const std::string& name) {
 // The shipped scenes: the names of scenes/*.toml, sorted (so a new scene is covered at once).
 std::vector<std::string> shippedScenes() {
   std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(TEXFILTER_SOURCE_DIR) + "/scenes"))
-    if (entry.is_regular_file() && entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
+  for (const std::filesystem::path& path : fuzz::shippedScenePaths(TEXFILTER_SOURCE_DIR)) names.push_back(path.stem().string());
   return names;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
 }
 
 // A minimal valid scene; tests append or replace lines to break it.
@@ -299,7 +290,8 @@ TEST(SceneErrors, BadEnumString) {
 TEST(SceneErrors, MissingTextureFile) {
   std::string text = kMinimal;
   text.replace(text.find("kind = \"checker\""), 16, "kind = \"file\"\nsrgb = true\npath = \"no/such.png\"");
-  expectError(text, 8, "[texture] path = \"no/such.png\": cannot read texture file");
+  expectError(text, 8, "[texture] path = \"no/such.png\": /"); // the path resolved
+  expectError(text, 8, "/no/such.png: cannot read texture file: No such file or directory");
 }
 
 TEST(SceneErrors, KeyNotValidForMeshKind) {
@@ -341,12 +333,12 @@ TEST(SceneErrors, DegenerateCameras) {
               "[camera] fov_y_deg = 1.0000000000000001e-37: the projection's scale 1 / tan(fov_y_deg / 2) is not a finite");
   // 2 / ortho_height overflows; a huge height makes the width overflow at 16:9.
   expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nprojection = \"orthographic\"\northo_height = 1e-45\n"), 6,
-              "[camera] ortho_height = 1");
+              "[camera] ortho_height = 9.9999999999999998e-46: the projection's scale 2 / ortho_height");
   expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nprojection = \"orthographic\"\northo_height = 3e38\n"), 6,
               "the projection's scale 2 / ortho_height");
   // up: too small to normalise, or along the view direction (also by default: looking straight down).
-  expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nup = [0, 1e-30, 0]\n"), 5, "[camera] up = [ 0, 1e-30, 0 ]: must be a non-zero direction");
-  expectError(camera("eye = [0, 5, 0]\ntarget = [0, 0, 0]\n"), 2, "[camera] up: must not be parallel");
+  expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nup = [0, 1e-30, 0]\n"), 5, "must be a non-zero direction that normalises in float");
+  expectError(camera("eye = [0, 5, 0]\ntarget = [0, 0, 0]\n"), 2, "[camera] up: must be non-zero and not parallel");
   // near * far overflows float in the depth mapping.
   expectError(camera("eye = [0, 1, 4]\ntarget = [0, 0, 0]\nnear = 1e30\nfar = 3e38\n"), 6,
               "near and far do not give a finite depth mapping");
@@ -356,10 +348,10 @@ TEST(SceneErrors, DegenerateCameras) {
 
 TEST(SceneErrors, GeometryBeyondFloatPrecision) {
   // A plane of size 1e7 reaches 7.07e6 from the origin (its corners): it used to render all black.
-  expectError(std::string(kMinimal) + "size = 1e7\n", 8, "[[mesh]] #1 (\"plane\"): reaches 7.07e+06 from the origin");
-  expectError(std::string(kMinimal) + "[[mesh]]\nkind = \"quad\"\ncenter = [0, 0, -2e6]\n", 10,
+  expectError(std::string(kMinimal) + "size = 1e7\n", 7, "[[mesh]] #1 (\"plane\"): reaches 7.07e+06 from the origin");
+  expectError(std::string(kMinimal) + "[[mesh]]\nkind = \"quad\"\ncenter = [0, 0, -2e6]\n", 9,
               "[[mesh]] #2 (\"quad\"): reaches 2e+06");
-  expectError(std::string(kMinimal) + "[[mesh]]\nkind = \"cylinder\"\nradius = 3e6\n", 10, "[[mesh]] #2 (\"cylinder\"): reaches 3e+06");
+  expectError(std::string(kMinimal) + "[[mesh]]\nkind = \"cylinder\"\nradius = 3e6\n", 9, "[[mesh]] #2 (\"cylinder\"): reaches 3e+06");
   // Just inside the limit is accepted: a plane whose corners are 1e6 from the origin.
   Scene scene;
   std::string error;
