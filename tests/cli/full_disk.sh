@@ -4,14 +4,7 @@
 # file and "No space left on device", leaving no file, no temporary and no folder behind.
 # Exit 77 (skipped) where the test may not mount (not root, or no mount namespace: unshare -m).
 set -uo pipefail
-exe=$1
-src=$2
-source "$src/tools/env.sh"
-export TEXFILTER_VALIDATION=1
-if ! "$exe" info >/dev/null 2>&1; then
-  echo "SKIP: 'texfilter info' failed: no usable Vulkan device"
-  exit 77
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 # The mount lives in a private mount namespace (unshare -m), so it vanishes with the test even if
 # it is killed; re-run this script inside it.
 if [[ -z ${TEXFILTER_IN_MOUNT_NS:-} ]]; then

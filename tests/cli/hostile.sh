@@ -3,14 +3,7 @@
 # "Hostile input"): every case must end within seconds with its documented exit code, a message
 # naming the input, and no file or folder left behind. Exit 77 (skipped) without a Vulkan device.
 set -uo pipefail
-exe=$1
-src=$2
-source "$src/tools/env.sh"
-export TEXFILTER_VALIDATION=1
-if ! "$exe" info >/dev/null 2>&1; then
-  echo "SKIP: 'texfilter info' failed: no usable Vulkan device"
-  exit 77
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/texfilter-hostile.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -136,6 +129,10 @@ expect 2 "tiny-fov.toml:[0-9]+: \[camera\] fov_y_deg = .*scale 1 / tan\(fov_y_de
 camera_scene huge-plane 's/^size = 160.0/size = 1e7/'
 expect 2 "huge-plane.toml:[0-9]+: \[\[mesh\]\] #1 \(\"plane\"\): reaches 7.07e\+06 from the origin" \
   render --scene "$work/huge-plane.toml" --filter hw-nearest "${small[@]}" --out "$work/x.png"
+# A camera that sees no mesh renders only the background: not a result.
+camera_scene away 's/^target = .*/target = [0.0, 50.0, 0.0]/'
+expect 2 "away.toml: no pixel shows the scene: the camera sees none of its meshes" \
+  render --scene "$work/away.toml" --filter hw-trilinear "${small[@]}" --out "$work/x.png"
 absent "$work/x.png"
 
 echo "== device memory: a 16384 x 16384 image is said to be too large for this device, with sizes"
