@@ -127,7 +127,7 @@ camera_scene tiny-fov 's/^fov_y_deg = .*/fov_y_deg = 1e-37/'
 expect 2 "tiny-fov.toml:[0-9]+: \[camera\] fov_y_deg = .*scale 1 / tan\(fov_y_deg / 2\) is not a finite" \
   render --scene "$work/tiny-fov.toml" --filter hw-nearest "${small[@]}" --out "$work/x.png"
 camera_scene huge-plane 's/^size = 160.0/size = 1e7/'
-expect 2 "huge-plane.toml:[0-9]+: \[\[mesh\]\] #1 \(\"plane\"\): reaches 7.07e\+06 from the origin" \
+expect 2 "huge-plane.toml:[0-9]+: \[\[mesh]] #1 \(\"plane\"\): reaches 7.07e\+06 from the origin" \
   render --scene "$work/huge-plane.toml" --filter hw-nearest "${small[@]}" --out "$work/x.png"
 # A camera that sees no mesh renders only the background: not a result.
 camera_scene away 's/^target = .*/target = [0.0, 50.0, 0.0]/'
