@@ -209,6 +209,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
     return code;
   }
   auto fail = [&](int failure) {
+    nameTargetInError(out, error); // before the staging folder is gone
     discardStagedFolder(out);
     printError(error);
     return failure;

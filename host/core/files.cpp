@@ -342,6 +342,13 @@ bool publishStagedFolder(StagedFolder& folder, std::string& error) {
   return true;
 }
 
+void nameTargetInError(const StagedFolder& folder, std::string& error) {
+  if (folder.staging.empty()) return;
+  for (size_t at = error.find(folder.staging); at != std::string::npos;
+       at = error.find(folder.staging, at + folder.target.size()))
+    error.replace(at, folder.staging.size(), folder.target);
+}
+
 void discardStagedFolder(StagedFolder& folder) {
   std::error_code ec;
   if (!folder.published) {

@@ -60,6 +60,10 @@ bool beginStagedFolder(StagedFolder& folder, const std::string& dir, std::string
 /// puts every old file back. The staging folder is removed either way.
 bool publishStagedFolder(StagedFolder& folder, std::string& error);
 
+/// Rewrites `error` so that a path inside the staging folder names the file where the user will
+/// look for it: "<target>/report.json" instead of "<.staging folder>/report.json".
+void nameTargetInError(const StagedFolder& folder, std::string& error);
+
 /// Removes the staging folder and the parents beginStagedFolder made (those left empty). Called
 /// by the destructor; safe to call twice.
 void discardStagedFolder(StagedFolder& folder);

@@ -33,6 +33,11 @@ check() { # NAME CODE OUTPUT PATH...
   else
     echo "ok: exit $code: $(head -n1 <<<"$out")"
   fi
+  if grep -q "staging" <<<"$out"; then
+    echo "FAIL: $name: the message names a temporary instead of the path asked for:"
+    echo "$out" | sed 's/^/    /'
+    failures=$((failures + 1))
+  fi
   left=$(find "$disk" -mindepth 1 | tr '\n' ' ')
   if [[ -n $left ]]; then
     echo "FAIL: $name left on the full disk: $left"
@@ -47,5 +52,6 @@ done
 out=$(timeout 120 "$exe" compare --scene "$scene" --width 640 --height 360 --spp 2 --filters hw-trilinear --quiet \
   --out "$disk/cmp" 2>&1)
 check "$disk/cmp" $? "$out"
+grep -q "^texfilter: $disk/cmp/" <<<"$out" || { echo "FAIL: compare's message does not name a file in $disk/cmp"; failures=$((failures + 1)); }
 [[ $failures -eq 0 ]] || { echo "$failures case(s) failed"; exit 1; }
 echo "all full-disk cases passed"

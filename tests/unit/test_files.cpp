@@ -150,6 +150,21 @@ TEST(StagedFolder, ExistingFolderIsMergedAllOrNothing) {
   fs::remove_all(dir);
 }
 
+// A failed write into the staging folder is reported at the path the user asked for.
+TEST(StagedFolder, ErrorsNameTheTargetNotTheStaging) {
+  const fs::path dir = testTempDir("texfilter-files-stage-name");
+  for (const fs::path& target : {dir / "new", dir}) { // staged beside a new folder, inside an existing one
+    StagedFolder folder;
+    std::string error;
+    ASSERT_TRUE(beginStagedFolder(folder, target.string(), error)) << error;
+    ASSERT_NE(folder.staging, folder.target);
+    error = folder.staging + "/sheet.png: write failed: No space left on device";
+    nameTargetInError(folder, error);
+    EXPECT_EQ(error, (target / "sheet.png").string() + ": write failed: No space left on device");
+  }
+  fs::remove_all(dir);
+}
+
 TEST(StagedFolder, FileInTheWayIsBadInput) {
   const fs::path dir = testTempDir("texfilter-files-stage-file");
   std::ofstream(dir / "out") << "x";
