@@ -4,12 +4,12 @@
 #define HARNESS_GLSL
 
 #extension GL_GOOGLE_include_directive : require
+// tf_derivs_quad_coarse (harnessDerivatives) broadcasts within the 2x2 quad. Extensions go before
+// any declaration (GLSL: before the first non-preprocessor token), so here, first.
+#extension GL_KHR_shader_subgroup_quad : require
 #include "shared.h"
 #include "harness_vertices.glsl"
-// tf_derivs_fine / tf_derivs_quad_coarse for harnessDerivatives (lod.glsl enables
-// GL_KHR_shader_subgroup_quad for the latter).
-#define TF_ENABLE_QUAD_DERIVS
-#include "texfilter/lod.glsl"
+#include "texfilter/lod.glsl" // tf_derivs_fine, tf_derivs_quad_coarse
 
 layout(constant_id = kSpecFilterId) const int kFilterId = 0;
 layout(constant_id = kSpecEmulation) const int kEmulation = 0; // kEmulate* bits of shared.h
@@ -18,9 +18,11 @@ layout(constant_id = kSpecDerivMode) const int kDerivMode = 0; // kDerivs* (--de
 // 1: ripmapAtlas holds sRGB-encoded bytes in a UNORM format (the scene texture is sRGB); the ripmap
 // decodes them (TF_RIPMAP_SRGB_BYTES).
 layout(constant_id = kSpecRipmapSrgbBytes) const int kRipmapSrgbBytes = 0;
+layout(constant_id = kSpecNoise) const int kNoise = 2; // kNoise* (= TF_NOISE_*) of the stochastic filters
 
 layout(set = 0, binding = kBindingTexture) uniform sampler2D sceneTexture;
 layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;
+layout(set = 0, binding = kBindingNoise) uniform sampler2D noiseTile; // blue-noise tile (RGBA, texelFetch)
 
 layout(location = 0) in vec2 vUv;
 layout(location = 1) noperspective in vec2 vUvAffine;

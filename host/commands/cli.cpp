@@ -1,6 +1,7 @@
 // cli.cpp — helpers shared by the subcommands.
 #include "commands/cli.h"
 
+#include "core/files.h"
 #include "shared.h"
 
 #include <cerrno>
@@ -14,6 +15,17 @@ bool parseDerivMode(int& mode, const std::string& text, std::string& error) {
   if (text == "coarse") { mode = tf::kDerivsCoarse; return true; }
   error = "--derivs " + text + ": expected fine or coarse";
   return false;
+}
+
+bool parseNoiseKind(int& kind, const std::string& text, std::string& error) {
+  for (int k : {tf::kNoiseWhite, tf::kNoiseR2, tf::kNoiseBlue})
+    if (text == noiseName(k)) { kind = k; return true; }
+  error = "--noise " + text + ": expected white, r2 or blue";
+  return false;
+}
+
+const char* noiseName(int kind) {
+  return kind == tf::kNoiseWhite ? "white" : kind == tf::kNoiseR2 ? "r2" : "blue";
 }
 
 bool hasImageExtension(const std::string& path) {
@@ -37,7 +49,8 @@ bool loadSceneForCommand(Scene& scene, CommonOptions& options) {
   options.settings.pixelFilter = options.pixelFilter == "gaussian" ? tf::kPixelFilterGaussian : tf::kPixelFilterBox;
   options.settings.emulation = (options.emulateLavapipe ? tf::kEmulateLavapipe : 0) |
                                (options.mipFractionBits << tf::kEmulateFractionShift);
-  if (!parseDerivMode(options.settings.derivMode, options.derivs, error)) {
+  if (!parseDerivMode(options.settings.derivMode, options.derivs, error) ||
+      !parseNoiseKind(options.settings.noise, options.noise, error)) {
     printError(error);
     return false;
   }
@@ -79,6 +92,19 @@ int checkRenderOutput(const RenderOutput& output, const Scene& scene, std::strin
     return kExitFailure;
   }
   return kExitOk;
+}
+
+bool writeJsonFile(const std::string& path, const nlohmann::json& document, std::string& error) {
+  // Invalid UTF-8 (a scene path is any bytes) is replaced, not thrown about; the file appears whole or not at all.
+  return writeFileAtomic(path, document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", error);
+}
+
+nlohmann::json finiteOrNull(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 int openRenderer(RenderSession& s, CommonOptions& options, const std::string& deviceName, const RendererRequest& request) {

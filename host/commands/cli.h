@@ -9,6 +9,9 @@
 #include "gpu/device.h"
 #include "gpu/render.h"
 
+#include <nlohmann/json.hpp>
+
+#include <chrono>
 #include <functional>
 #include <string>
 
@@ -23,6 +26,7 @@ struct CommonOptions {
   bool emulateLavapipe = false;// --emulate-lavapipe
   int mipFractionBits = 0;     // --mip-fraction-bits
   std::string pixelFilter = "box"; // --pixel-filter box|gaussian
+  std::string noise = "blue";  // --noise white|r2|blue (stochastic filters)
 };
 
 /// What a rendering command works with; openRenderer fills it. Renderer points at device: keep
@@ -63,6 +67,12 @@ bool openDevice(Device& device, const DeviceOptions& options);
 /// Destroys the device and turns validation messages into a failure: returns the exit code.
 int closeDevice(Device& device, int exitCode);
 
+/// Parses "white" / "r2" / "blue" into a kNoise* value.
+bool parseNoiseKind(int& kind, const std::string& text, std::string& error);
+
+/// The --noise name of a kNoise* value.
+const char* noiseName(int kind);
+
 /// Parses "fine" / "coarse" into a kDerivs* value.
 bool parseDerivMode(int& mode, const std::string& text, std::string& error);
 
@@ -81,3 +91,11 @@ int runGuarded(const std::function<int()>& body);
 
 /// The whole command line (main.cpp): parses and runs the command under runGuarded.
 int runCommandLine(int argc, char** argv);
+/// Writes the JSON document, indented by 2, to path. False with an error naming the path.
+bool writeJsonFile(const std::string& path, const nlohmann::json& document, std::string& error);
+
+/// A number for a JSON report: JSON has no NaN or infinity, so those become null.
+nlohmann::json finiteOrNull(double value);
+
+/// Wall-clock seconds since start (progress lines).
+double secondsSince(std::chrono::steady_clock::time_point start);

@@ -20,10 +20,6 @@
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-static double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 static constexpr int kSheetColumns = 4;    // image, heat map, image, heat map
 static constexpr int kSheetTileWidth = 320;
 
@@ -47,8 +43,7 @@ static double meanTexels(const ImageF& stats) {
 
 static json metricsJson(const ImageMetrics& m) {
   // JSON has no infinity: identical images get "psnr": null.
-  json psnr = std::isfinite(m.psnr) ? json(m.psnr) : json(nullptr);
-  return {{"rmse", m.rmse}, {"psnr", psnr}, {"max", m.max}, {"p99", m.p99}, {"non_finite", m.nonFinite}};
+  return {{"rmse", m.rmse}, {"psnr", finiteOrNull(m.psnr)}, {"max", m.max}, {"p99", m.p99}, {"non_finite", m.nonFinite}};
 }
 
 static bool renderOne(Renderer& renderer, const FilterInfo& filter, const RenderSettings& base, int frames,
@@ -149,11 +144,6 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
           {"filters", filters}};
 }
 
-static bool writeReport(const std::string& path, const json& report, std::string& error) {
-  // Invalid UTF-8 (a scene path is any bytes) is replaced, not thrown about.
-  return writeFileAtomic(path, report.dump(2, ' ', false, json::error_handler_t::replace) + "\n", error);
-}
-
 /// Renders the filters (and any twin not in the list, for vs_twin) and fills the metrics.
 static bool renderAll(Renderer& renderer, const CompareCommand& c, const std::vector<const FilterInfo*>& filters,
                       const RenderOutput& reference, std::vector<FilterResult>& results, Clock::time_point start,
@@ -230,7 +220,7 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   if (code == kExitOk) {
     double wall = secondsSince(start);
     json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
-    if (!writeOutputs(out.staging, reference, results, error) || !writeReport(out.staging + "/report.json", report, error) ||
+    if (!writeOutputs(out.staging, reference, results, error) || !writeJsonFile(out.staging + "/report.json", report, error) ||
         !publishStagedFolder(out, error))
       code = fail(out.blocked ? kExitBadInput : kExitFailure); // a folder in the way is the user's to move
     else if (!c.quiet)

@@ -1,8 +1,9 @@
-// main.cpp — the command line (docs/cli.md): filters, info, render, compare, bench, view.
+// main.cpp — the command line (docs/cli.md): filters, info, render, compare, sequence, bench, view.
 // Exit codes: 0 ok, 1 failure during work, 2 bad input, 77 no usable Vulkan device.
 #include "commands/bench.h"
 #include "commands/cli.h"
 #include "commands/compare.h"
+#include "commands/sequence.h"
 #include "gpu/filters.h"
 #include "core/image_io.h"
 #include "shared.h"
@@ -48,6 +49,10 @@ static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
                 "emulate lavapipe's sampler: its piecewise-linear log2 for D; ewa: its EWA (one level, nearest texels, no clamp)");
   cmd->add_option("--mip-fraction-bits", o.mipFractionBits, "trilinear: truncate the blend fraction to N bits (0 = exact)")
       ->check(CLI::Range(0, 15));
+  cmd->add_option("--frame", o.settings.frame, "stochastic filters: the frame index of their noise (default 0)")
+      ->check(CLI::Range(0, 1 << 30));
+  cmd->add_option("--noise", o.noise, "stochastic filters' noise: white (hash), r2 (R_d sequence over frames) or blue (default)")
+      ->check(CLI::IsMember({"white", "r2", "blue"}));
 }
 
 static int runFilters() {
@@ -70,6 +75,8 @@ struct RenderCommand {
   std::string filter;
   std::string out;
   std::string costOf;
+  int accumulate = 0;     // --accumulate N: the mean of N frames (0: one frame)
+  double ema = 0.0;       // --ema A: their exponential moving average instead (0: off)
 };
 
 /// The options of render that need no scene: the filter, the output name, --cost-of.
@@ -90,11 +97,21 @@ static bool checkRenderOptions(RenderCommand& cmd, const FilterInfo*& filter) {
   }
   if (!cmd.costOf.empty()) {
     const FilterInfo* of = findFilter(cmd.costOf);
-    if (!of || !(of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso) || of->debug) {
-      printError("--cost-of " + cmd.costOf + ": expected trilinear, ripmap, ewa or ewa-approx");
+    bool known = of && (of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso ||
+                        of->family == FilterFamily::Stochastic);
+    if (!known || of->debug) {
+      printError("--cost-of " + cmd.costOf + ": expected trilinear, ripmap, ewa, ewa-approx or a stochastic filter (stf-*)");
       return false;
     }
     cmd.common.settings.costOf = of->shaderId;
+  }
+  if (cmd.ema > 0.0 && cmd.accumulate == 0) {
+    printError("--ema " + std::to_string(cmd.ema) + ": needs --accumulate N (the frames fed to the average)");
+    return false;
+  }
+  if (cmd.accumulate > 0 && cmd.common.settings.time) {
+    printError("--accumulate and --time: time single frames (--frames), not an accumulation");
+    return false;
   }
   return true;
 }
@@ -110,7 +127,10 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   RenderOutput output;
   std::string error;
   const Scene& scene = session.scene;
-  if (!renderFilter(session.renderer, *filter, cmd.common.settings, output, error)) {
+  bool rendered = cmd.accumulate > 0
+                      ? renderAccumulated(session.renderer, *filter, cmd.common.settings, cmd.accumulate, cmd.ema, output, error)
+                      : renderFilter(session.renderer, *filter, cmd.common.settings, output, error);
+  if (!rendered) {
     printError(error);
     code = kExitBadInput;
   } else if ((code = checkRenderOutput(output, scene, error)) != kExitOk) {
@@ -164,7 +184,11 @@ static int runCommands(int argc, char** argv) {
   addCommonOptions(renderCmd, render.common);
   renderCmd->add_option("--filter", render.filter, "filter name (see `texfilter filters`)")->required();
   renderCmd->add_option("--out", render.out, "output image: .png (sRGB 8-bit) or .exr (linear half)")->required();
-  renderCmd->add_option("--cost-of", render.costOf, "debug-cost: whose cost (trilinear, ripmap, ewa, ewa-approx)");
+  renderCmd->add_option("--cost-of", render.costOf, "debug-cost: whose cost (trilinear, ripmap, ewa, ewa-approx, stf-*)");
+  renderCmd->add_option("--accumulate", render.accumulate, "average N frames (frame indices --frame .. --frame + N - 1; plain mean)")
+      ->check(CLI::Range(1, 65536));
+  renderCmd->add_option("--ema", render.ema, "with --accumulate: exponential moving average, newest frame's weight A")
+      ->check(finiteRange(1e-6f, 1.0f));
   renderCmd->add_flag("--time", render.common.settings.time, "measure the draw with timestamp queries and print it");
   renderCmd->add_option("--frames", render.common.settings.frames, "frames drawn (median time; default 1, 7 with --time)")
       ->check(CLI::Range(1, 32));
@@ -176,6 +200,18 @@ static int runCommands(int argc, char** argv) {
   compareCmd->add_option("--filters", compare.filters, "comma-separated filter names, or all (default)");
   compareCmd->add_option("--frames", compare.frames, "timed frames per filter (median; default 5)")->check(CLI::Range(1, 32));
   compareCmd->add_flag("--quiet", compare.quiet, "no progress lines");
+
+  SequenceCommand sequence;
+  CLI::App* sequenceCmd = app.add_subcommand("sequence", "render every frame of the scene's camera path with filters and the truth: "
+                                                         "per-frame error, flicker, GIFs, strip, plots, report");
+  addCommonOptions(sequenceCmd, sequence.common);
+  sequenceCmd->add_option("--out", sequence.outDir, "output folder")->required();
+  sequenceCmd->add_option("--filters", sequence.filters,
+                          "comma-separated filter names, or all (default hw-nearest,hw-trilinear,hw-aniso16,trilinear,ewa)");
+  sequenceCmd->add_option("--frames", sequence.frames, "frames along the path (default: the scene's [path] frames)")
+      ->check(CLI::Range(2, 100000));
+  sequenceCmd->add_flag("--keep-frames", sequence.keepFrames, "also write DIR/<filter>/NNNN.exr (linear) for every frame");
+  sequenceCmd->add_flag("--quiet", sequence.quiet, "no progress lines");
 
   BenchCommand bench;
   CLI::App* benchCmd = app.add_subcommand("bench", "draw times of filters against their hardware twins, same run");
@@ -211,6 +247,7 @@ static int runCommands(int argc, char** argv) {
     return runRender(render, deviceName);
   }
   if (*compareCmd) return runCompare(compare, deviceName);
+  if (*sequenceCmd) return runSequence(sequence, deviceName);
   if (*benchCmd) return runBench(bench, deviceName);
   if (*viewCmd) return runView(view, deviceName);
   return kExitBadInput;

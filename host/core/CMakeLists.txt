@@ -2,6 +2,7 @@
 # contact sheets, the CPU references of the filters). Depends on no other layer.
 add_library(texfilter_core STATIC
   scene.cpp
+  camera_path.cpp
   toml_read.cpp
   geometry.cpp
   textures.cpp
@@ -10,6 +11,8 @@ add_library(texfilter_core STATIC
   reference.cpp
   reference_ewa.cpp
   metrics.cpp
+  blue_noise.cpp
+  accumulate.cpp
   sheet.cpp
   errors.cpp
 )

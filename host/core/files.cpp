@@ -276,11 +276,14 @@ bool mergeInto(StagedFolder& folder, std::string& error) {
     error = folder.staging + ": cannot list: " + ec.message();
     return false;
   }
-  // Every destination first: a folder cannot be replaced by a file (nor a staged folder merged).
+  // Every destination first: an entry of the other kind there (a folder where a file goes, or a
+  // file where a folder goes) is not ours to replace. A folder replaces an older folder whole.
   for (const std::string& name : names) {
-    struct stat st;
-    if (::lstat((target / name).c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-      error = (target / name).string() + ": is a folder where a file is to be written; nothing was published";
+    struct stat old, staged;
+    if (::lstat((target / name).c_str(), &old) != 0 || ::lstat((staging / name).c_str(), &staged) != 0) continue;
+    if (S_ISDIR(old.st_mode) != S_ISDIR(staged.st_mode)) {
+      error = (target / name).string() + (S_ISDIR(old.st_mode) ? ": is a folder where a file" : ": is a file where a folder") +
+              " is to be written; nothing was published";
       folder.blocked = true;
       return false;
     }

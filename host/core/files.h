@@ -40,7 +40,7 @@ struct StagedFolder {
   bool stagedBeside = false;           // target did not exist: staging sits beside it, published by one rename
   std::vector<std::string> madeParents; // missing parents of target created here (removed on discard if empty)
   bool published = false;
-  bool blocked = false;                // publishing found a folder where a file goes (bad input, not a disk failure)
+  bool blocked = false;                // publishing found a folder where a file goes, or the reverse (bad input, not a disk failure)
 
   StagedFolder() = default;
   StagedFolder(const StagedFolder&) = delete;
@@ -53,11 +53,12 @@ struct StagedFolder {
 /// leaves no empty folder behind. Errors (a file in the way, a read-only place) are bad input.
 bool beginStagedFolder(StagedFolder& folder, const std::string& dir, std::string& error);
 
-/// Publishes the staged files, all or nothing. A new target appears by renaming the staging
-/// folder into place (one step). Into an existing target, every destination is checked first (a
-/// folder where a file must go is an error and nothing moves); then each file replaces its
-/// destination, with the replaced files kept aside until all have moved, so that a failure midway
-/// puts every old file back. The staging folder is removed either way.
+/// Publishes the staged files and folders, all or nothing. A new target appears by renaming the
+/// staging folder into place (one step). Into an existing target, every destination is checked
+/// first (a folder where a file must go, or a file where a folder must go, is an error, `blocked`,
+/// and nothing moves); then each entry replaces its destination (a staged folder replaces an older
+/// folder of its name whole), with the replaced ones kept aside until all have moved, so that a
+/// failure midway puts every old one back. The staging folder is removed either way.
 bool publishStagedFolder(StagedFolder& folder, std::string& error);
 
 /// Rewrites `error` so that a path inside the staging folder names the file where the user will

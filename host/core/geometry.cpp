@@ -106,6 +106,7 @@ static bool allFinite(const glm::mat4& m) {
 // the renderer gets (eye and target 1e-30 apart differ, yet their difference does not normalise).
 std::string cameraProblem(const CameraDesc& camera, float aspect, const char*& key) {
   key = "target";
+  if (camera.eye == camera.target) return "must differ from eye";
   const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
   if (!allFinite(forward))
     return "the view direction target - eye does not normalise in float (eye and target too close together or too "

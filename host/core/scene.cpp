@@ -3,6 +3,7 @@
 #include "core/scene.h"
 
 #include "core/files.h"
+#include "core/camera_path.h"
 #include "core/toml_read.h"
 
 #include <algorithm>
@@ -265,7 +266,7 @@ bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& m
 }
 
 bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
-  if (!checkKeys(ctx, doc, "", {"name", "description", "output", "camera", "texture", "render", "mesh"}))
+  if (!checkKeys(ctx, doc, "", {"name", "description", "output", "camera", "texture", "render", "mesh", "path"}))
     return false;
   const toml::node* name = doc.get("name");
   if (!name)
@@ -277,15 +278,18 @@ bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
   if (auto n = doc.get("description"); n && !readString(ctx, *n, "description", scene.description))
     return false;
 
-  const toml::table *output, *camera, *texture, *render;
+  const toml::table *output, *camera, *texture, *render, *path;
   if (!getTable(ctx, doc, "output", output) || !getTable(ctx, doc, "camera", camera) ||
-      !getTable(ctx, doc, "texture", texture) || !getTable(ctx, doc, "render", render))
+      !getTable(ctx, doc, "texture", texture) || !getTable(ctx, doc, "render", render) ||
+      !getTable(ctx, doc, "path", path))
     return false;
   if (output && !parseOutput(ctx, *output, scene))
     return false;
   if (!camera)
     return fail(ctx, 1, "missing required table [camera]");
   if (!parseCamera(ctx, *camera, scene.camera, float(scene.width) / float(scene.height)))
+    return false;
+  if (path && !parsePath(ctx, *path, scene))
     return false;
   if (!texture)
     return fail(ctx, 1, "missing required table [texture]");

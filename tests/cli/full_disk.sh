@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # full_disk.sh TEXFILTER SOURCE_DIR — outputs on a full file system (a 256 KiB tmpfs mounted for
-# the test): render's PNG and EXR and compare's DIR must fail with exit 1 and a message naming the
-# file and "No space left on device", leaving no file, no temporary and no folder behind.
+# the test): render's PNG and EXR and compare's and sequence's DIR must fail with exit 1 and a
+# message naming the file (in DIR, not in the staging folder) and "No space left on device",
+# leaving no file, no temporary and no folder behind.
 # Exit 77 (skipped) where the test may not mount (not root, or no mount namespace: unshare -m).
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -53,5 +54,8 @@ out=$(timeout 120 "$exe" compare --scene "$scene" --width 640 --height 360 --spp
   --out "$disk/cmp" 2>&1)
 check "$disk/cmp" $? "$out"
 grep -q "^texfilter: $disk/cmp/" <<<"$out" || { echo "FAIL: compare's message does not name a file in $disk/cmp"; failures=$((failures + 1)); }
+out=$(timeout 120 "$exe" sequence --scene "$scene" --spp 2 --frames 2 --filters hw-trilinear --quiet --out "$disk/seq" 2>&1)
+check "$disk/seq" $? "$out"
+grep -q "^texfilter: $disk/seq/" <<<"$out" || { echo "FAIL: sequence's message does not name a file in $disk/seq"; failures=$((failures + 1)); }
 [[ $failures -eq 0 ]] || { echo "$failures case(s) failed"; exit 1; }
 echo "all full-disk cases passed"

@@ -112,6 +112,8 @@ expect 2 "--max-aniso: nan: expected a finite number" \
   render --scene "$src/scenes/magnify.toml" --filter hw-nearest --max-aniso nan --out "$work/x.png"
 expect 2 "--max-aniso: inf: expected a finite number" \
   compare --scene "$src/scenes/magnify.toml" --max-aniso inf --out "$work/cmp-nan"
+expect 2 "--ema: nan: expected a finite number" \
+  render --scene "$src/scenes/magnify.toml" --filter stf-bilinear --accumulate 2 --ema nan --out "$work/x.png"
 expect 2 "unknown command 'rendr' \(commands: .*render.*compare" rendr --scene x
 expect 2 "a command is required \(commands: .*render" --device lavapipe
 absent "$work/x.png" "$work/cmp-nan"
@@ -150,6 +152,18 @@ if [[ $left != "./notes.txt ./sheet.png " ]]; then
   echo "FAIL: compare moved files in despite the folder in the way: $left"
   failures=$((failures + 1))
 fi
+# sequence publishes the same way: a folder named report.json in DIR stops it before anything moves.
+mkdir -p "$work/seq/report.json"
+expect 2 "report.json: is a folder where a file is to be written; nothing was published" \
+  sequence --scene "$src/scenes/plane.toml" "${small[@]}" --spp 1 --frames 2 --filters hw-nearest --quiet --out "$work/seq"
+left=$(cd "$work/seq" && find . -mindepth 1 | sort | tr '\n' ' ')
+if [[ $left != "./report.json " ]]; then
+  echo "FAIL: sequence moved files in despite the folder in the way: $left"
+  failures=$((failures + 1))
+fi
+expect 2 "huge.png: the header describes" \
+  sequence --scene "$work/huge.toml" "${small[@]}" --frames 2 --filters hw-nearest --out "$work/seq-huge/sub"
+absent "$work/seq-huge"
 # No device: nothing at DIR.
 expect 77 "no usable Vulkan device" \
   compare --device no-such-device --scene "$src/scenes/magnify.toml" "${small[@]}" --out "$work/cmp-nodev"

@@ -150,6 +150,40 @@ TEST(StagedFolder, ExistingFolderIsMergedAllOrNothing) {
   fs::remove_all(dir);
 }
 
+// sequence --keep-frames stages folders (DIR/<filter>/): one replaces an older folder of its name
+// whole; a file where a folder goes is in the way, and nothing moves.
+TEST(StagedFolder, StagedFolderReplacesAnOlderFolder) {
+  const fs::path dir = testTempDir("texfilter-files-stage-folders");
+  fs::create_directories(dir / "frames");
+  std::ofstream(dir / "frames" / "0099.exr") << "older run";
+  std::string error;
+  {
+    StagedFolder folder;
+    ASSERT_TRUE(beginStagedFolder(folder, dir.string(), error)) << error;
+    ASSERT_EQ(::mkdir((folder.staging + "/frames").c_str(), 0777), 0);
+    ASSERT_TRUE(writeFileAtomic(folder.staging + "/frames/0000.exr", std::string("new"), error)) << error;
+    ASSERT_TRUE(publishStagedFolder(folder, error)) << error;
+  }
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"frames"});
+  EXPECT_EQ(entries(dir / "frames"), std::vector<std::string>{"0000.exr"});
+  fs::remove_all(dir / "frames");
+  std::ofstream(dir / "frames") << "the user's";
+  std::ofstream(dir / "report.json") << "old";
+  {
+    StagedFolder folder;
+    ASSERT_TRUE(beginStagedFolder(folder, dir.string(), error)) << error;
+    ASSERT_TRUE(writeFileAtomic(folder.staging + "/report.json", std::string("new"), error)) << error;
+    ASSERT_EQ(::mkdir((folder.staging + "/frames").c_str(), 0777), 0);
+    EXPECT_FALSE(publishStagedFolder(folder, error));
+    EXPECT_TRUE(folder.blocked);
+    EXPECT_EQ(error, (dir / "frames").string() + ": is a file where a folder is to be written; nothing was published");
+  }
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"frames", "report.json"}));
+  EXPECT_EQ(readAll(dir / "frames"), "the user's");
+  EXPECT_EQ(readAll(dir / "report.json"), "old");
+  fs::remove_all(dir);
+}
+
 // A failed write into the staging folder is reported at the path the user asked for.
 TEST(StagedFolder, ErrorsNameTheTargetNotTheStaging) {
   const fs::path dir = testTempDir("texfilter-files-stage-name");
