@@ -8,7 +8,7 @@
 #   unit.guard     runGuarded: an escaping exception is exit 1 with a message (label unit)
 add_test(NAME cli.hostile COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/hostile.sh $<TARGET_FILE:texfilter> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.full_disk COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/full_disk.sh $<TARGET_FILE:texfilter> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.hostile cli.full_disk PROPERTIES LABELS "gpu;cli" SKIP_RETURN_CODE 77 TIMEOUT 240)
+set_tests_properties(cli.hostile cli.full_disk PROPERTIES LABELS "gpu;cli" SKIP_RETURN_CODE 77 TIMEOUT 360)
 
 # The fuzz driver holds texfilter's command line (main.cpp without its main) and forks per mutant.
 add_executable(texfilter_fuzz_cli ${CMAKE_CURRENT_LIST_DIR}/../fuzz/fuzz_cli.cpp

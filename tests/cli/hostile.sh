@@ -9,13 +9,13 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/texfilter-hostile.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 failures=0
 
-# expect CODE PATTERN ARGS...: runs texfilter ARGS (20 s at most), wants exit CODE and PATTERN
-# (an extended regex) in what it printed.
+# expect CODE PATTERN ARGS...: runs texfilter ARGS (20 s at most, or $limit s), wants exit CODE and
+# PATTERN (an extended regex) in what it printed.
 expect() {
   local want=$1 pattern=$2
   shift 2
   local out code
-  out=$(timeout 20 "$exe" "$@" 2>&1)
+  out=$(timeout "${limit:-20}" "$exe" "$@" 2>&1)
   code=$?
   if [[ $code -ne $want ]] || ! grep -Eq -- "$pattern" <<<"$out"; then
     echo "FAIL: texfilter $* -> exit $code (want $want, output matching '$pattern'):"
@@ -153,8 +153,9 @@ if [[ $left != "./notes.txt ./sheet.png " ]]; then
   failures=$((failures + 1))
 fi
 # sequence publishes the same way: a folder named report.json in DIR stops it before anything moves.
+# It fails only at the end, after its plots (python3-matplotlib: seconds, more on a loaded machine).
 mkdir -p "$work/seq/report.json"
-expect 2 "report.json: is a folder where a file is to be written; nothing was published" \
+limit=120 expect 2 "report.json: is a folder where a file is to be written; nothing was published" \
   sequence --scene "$src/scenes/plane.toml" "${small[@]}" --spp 1 --frames 2 --filters hw-nearest --quiet --out "$work/seq"
 left=$(cd "$work/seq" && find . -mindepth 1 | sort | tr '\n' ' ')
 if [[ $left != "./report.json " ]]; then
