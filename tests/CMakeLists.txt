@@ -11,6 +11,7 @@ add_executable(texfilter_unit_tests
   unit/test_reference_bicubic.cpp
   unit/test_metrics.cpp
   unit/test_report_page.cpp
+  unit/test_files.cpp
   unit/test_flicker.cpp
   unit/test_stochastic.cpp
 )
@@ -26,3 +27,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/lint/lint.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli.cmake)

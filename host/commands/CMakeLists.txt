@@ -5,7 +5,6 @@ add_library(texfilter_commands STATIC
   compare.cpp
   compare_page.cpp
   bench.cpp
-  staging.cpp
   plots.cpp
   sequence.cpp
   converge.cpp

@@ -1,11 +1,14 @@
 // cli.cpp — helpers shared by the subcommands.
 #include "commands/cli.h"
 
+#include "core/files.h"
 #include "shared.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
+#include <new>
 
 bool parseDerivMode(int& mode, const std::string& text, std::string& error) {
   if (text == "fine") { mode = tf::kDerivsFine; return true; }
@@ -74,12 +77,26 @@ int closeDevice(Device& device, int exitCode) {
   return exitCode;
 }
 
+int checkRenderOutput(const RenderOutput& output, const Scene& scene, std::string& error) {
+  size_t covered = 0, nonFinite = 0;
+  for (const glm::vec4& s : output.stats.pixels) covered += s.x >= 0.0f; // the stats clear is x = -1
+  for (const glm::vec4& p : output.color.pixels)
+    nonFinite += !(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) && std::isfinite(p.a));
+  if (covered == 0) {
+    error = scene.path + ": no pixel shows the scene: the camera sees none of its meshes (check [camera] eye, "
+                         "target, near, far and the [[mesh]] tables)";
+    return kExitBadInput;
+  }
+  if (nonFinite > 0) {
+    error = scene.path + ": " + std::to_string(nonFinite) + " pixel(s) rendered NaN or infinite";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
 bool writeJsonFile(const std::string& path, const nlohmann::json& document, std::string& error) {
-  std::ofstream file(path);
-  file << document.dump(2) << "\n";
-  file.close();
-  if (!file) error = path + ": cannot write";
-  return bool(file);
+  // Invalid UTF-8 (a scene path is any bytes) is replaced, not thrown about; the file appears whole or not at all.
+  return writeFileAtomic(path, document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", error);
 }
 
 nlohmann::json finiteOrNull(double value) {
@@ -114,4 +131,26 @@ int openRenderer(RenderSession& s, CommonOptions& options, const std::string& de
 int closeRenderer(RenderSession& s, int exitCode) {
   destroyRenderer(s.renderer);
   return closeDevice(s.device, exitCode);
+}
+
+int runGuarded(const std::function<int()>& body) {
+  int code = kExitFailure;
+  // Every failure is meant to be an error message and an exit code; an exception reaching here is a
+  // bug (or a Vulkan error mid-work), reported as a failure rather than an abort. Unwinding runs the
+  // destructors on the way, so staged outputs (core/files.h) are discarded.
+  try {
+    code = body();
+  } catch (const VulkanError& e) {
+    printError(e.what());
+  } catch (const std::bad_alloc& e) {
+    printError(std::string("out of host memory (") + e.what() + ")");
+  } catch (const std::exception& e) {
+    printError(std::string("internal error: an exception escaped: ") + e.what());
+  }
+  // Output on stdout (filters, info, bench tables) is part of the result: a failed write fails.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    printError(std::string("cannot write to standard output: ") + std::strerror(errno));
+    if (code == kExitOk) code = kExitFailure;
+  }
+  return code;
 }

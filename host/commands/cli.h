@@ -79,6 +79,18 @@ bool parseDerivMode(int& mode, const std::string& text, std::string& error);
 /// True when path ends in .png or .exr (what writeImage can write).
 bool hasImageExtension(const std::string& path);
 
+/// A render that is not a result: no pixel shows the scene (the camera sees none of its geometry:
+/// an all-background image, exit 2) or some pixel is NaN or infinite (exit 1). Returns kExitOk
+/// or that code, with the error naming the scene.
+int checkRenderOutput(const RenderOutput& output, const Scene& scene, std::string& error);
+
+/// Runs body (a command) and returns its exit code, except that an exception escaping it (a
+/// VulkanError mid-work, std::bad_alloc, any std::exception) is printed and gives kExitFailure, and
+/// so does a failed write to stdout after a command that succeeded.
+int runGuarded(const std::function<int()>& body);
+
+/// The whole command line (main.cpp): parses and runs the command under runGuarded.
+int runCommandLine(int argc, char** argv);
 /// Writes the JSON document, indented by 2, to path. False with an error naming the path.
 bool writeJsonFile(const std::string& path, const nlohmann::json& document, std::string& error);
 

@@ -1,14 +1,15 @@
 // compare.cpp — `texfilter compare`. Renders everything first, then writes every output into a
-// staging folder inside DIR (commands/staging.h) and moves the files in at the end: a failure leaves nothing half-written.
+// staged folder (core/files.h) published all at once at the end: a failure leaves nothing
+// half-written, and no empty DIR.
 #include "commands/compare.h"
 
 #include "commands/compare_page.h"
 #include "gpu/filters.h"
+#include "core/files.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
 #include "shared.h"
 #include "core/sheet.h"
-#include "commands/staging.h"
 
 #include <nlohmann/json.hpp>
 
@@ -208,12 +209,23 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
     return kExitBadInput;
   }
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
-  Staging staging;
+  // Nothing appears in DIR until everything is written; a failure (or an exception) discards it all.
+  StagedFolder out;
+  RendererRequest request;
+  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
+    if (beginStagedFolder(out, c.outDir, error)) return int(kExitOk);
+    printError("--out " + error);
+    return int(kExitBadInput);
+  };
   RenderSession session;
-  int code = openStagedRenderer(session, c.common, deviceName, {}, staging, c.outDir);
-  if (code != kExitOk) return code;
+  int code = openRenderer(session, c.common, deviceName, request);
+  if (code != kExitOk) {
+    discardStagedFolder(out);
+    return code;
+  }
   auto fail = [&](int failure) {
-    discardStaging(staging);
+    nameTargetInError(out, error); // before the staging folder is gone
+    discardStagedFolder(out);
     printError(error);
     return failure;
   };
@@ -223,6 +235,8 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   std::vector<FilterResult> results;
   if (!renderOne(renderer, *findFilter("supersample"), c.common.settings, 1, reference, error)) {
     code = fail(kExitBadInput);
+  } else if (int bad = checkRenderOutput(reference, session.scene, error); bad != kExitOk) {
+    code = fail(bad);
   } else {
     progress(c, 1, filters.size() + 1, "supersample", reference.gpuMs,
              secondsSince(start));
@@ -231,10 +245,10 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   if (code == kExitOk) {
     double wall = secondsSince(start);
     json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
-    if (!writeOutputs(staging.folder, reference, results, error) ||
-        !writeJsonFile(staging.folder + "/report.json", report, error) || !writeComparePage(staging.folder, report, error) ||
-        !publishStaging(staging, error))
-      code = fail(kExitFailure);
+    if (!writeOutputs(out.staging, reference, results, error) || !writeJsonFile(out.staging + "/report.json", report, error) ||
+        !writeComparePage(out.staging, report, error) ||
+        !publishStagedFolder(out, error))
+      code = fail(out.blocked ? kExitBadInput : kExitFailure); // a folder in the way is the user's to move
     else if (!c.quiet)
       std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",
                    c.outDir.c_str(), results.size(), wall,

@@ -1,10 +1,10 @@
 // converge.cpp — `texfilter converge`. Renders the truth and the filter's twin once, then per noise
 // kind accumulates frames 0..N-1 of the stochastic filter (the plain mean) and measures the mean
-// against both at N = 1, 2, 4, ... and the last frame. Everything is staged (commands/staging.h).
+// against both at N = 1, 2, 4, ... and the last frame. Everything is staged and published all or nothing (core/files.h).
 #include "commands/converge.h"
 
 #include "commands/plots.h"
-#include "commands/staging.h"
+#include "core/files.h"
 #include "core/accumulate.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
@@ -102,7 +102,7 @@ bool writeReportAndPlot(const std::string& folder, json report, std::string& err
 }
 
 /// The renders and the files; returns the exit code.
-int renderAndWrite(RenderSession& session, const ConvergeCommand& c, const FilterInfo& filter, const Staging& staging,
+int renderAndWrite(RenderSession& session, const ConvergeCommand& c, const FilterInfo& filter, const StagedFolder& out,
                    std::chrono::steady_clock::time_point start, std::string& error) {
   Renderer& r = session.renderer;
   Targets t;
@@ -116,7 +116,7 @@ int renderAndWrite(RenderSession& session, const ConvergeCommand& c, const Filte
   json noise = json::array();
   for (int kind : kinds) {
     json entry;
-    if (!convergeNoise(r, c, filter, kind, t, staging.folder, entry, error)) return kExitFailure;
+    if (!convergeNoise(r, c, filter, kind, t, out.staging, entry, error)) return kExitFailure;
     const json& last = entry["checkpoints"].back();
     if (!c.quiet)
       std::fprintf(stderr, "converge: %s %s, %d frames: RMSE vs %s %.5f (PSNR %.2f dB), vs truth %.5f  (%.1f s)\n",
@@ -125,9 +125,9 @@ int renderAndWrite(RenderSession& session, const ConvergeCommand& c, const Filte
                    last["vs_truth"]["rmse"].get<double>(), secondsSince(start));
     noise.push_back(entry);
   }
-  if (!writeImage(t.twin.color, staging.folder + "/twin.png", error) ||
-      !writeImage(t.truth.color, staging.folder + "/supersample.png", error) ||
-      !writeReportAndPlot(staging.folder, reportJson(session, c, filter, t, noise), error))
+  if (!writeImage(t.twin.color, out.staging + "/twin.png", error) ||
+      !writeImage(t.truth.color, out.staging + "/supersample.png", error) ||
+      !writeReportAndPlot(out.staging, reportJson(session, c, filter, t, noise), error))
     return kExitFailure;
   return kExitOk;
 }
@@ -146,17 +146,27 @@ int runConverge(ConvergeCommand& c, const std::string& deviceName) {
     printError("--filter " + c.filter + ": converge needs a stochastic filter with a deterministic twin (stf-*)");
     return kExitBadInput;
   }
-  Staging staging;
+  StagedFolder out; // nothing appears in DIR until everything is written
   RendererRequest request;
   request.withRipmap = findFilter(filter->twin)->family == FilterFamily::Aniso; // ewa's twin reads it
+  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
+    if (beginStagedFolder(out, c.outDir, error)) return int(kExitOk);
+    printError("--out " + error);
+    return int(kExitBadInput);
+  };
   RenderSession session;
-  int code = openStagedRenderer(session, c.common, deviceName, request, staging, c.outDir);
-  if (code != kExitOk) return code;
-  code = renderAndWrite(session, c, *filter, staging, start, error);
-  if (code == kExitOk && !publishStaging(staging, error)) code = kExitFailure;
+  int code = openRenderer(session, c.common, deviceName, request);
   if (code != kExitOk) {
+    discardStagedFolder(out);
+    return code;
+  }
+  code = renderAndWrite(session, c, *filter, out, start, error);
+  if (code == kExitOk && !publishStagedFolder(out, error))
+    code = out.blocked ? kExitBadInput : kExitFailure; // something of the user's in the way is bad input
+  if (code != kExitOk) {
+    nameTargetInError(out, error); // before the staging folder is gone
     printError(error);
-    discardStaging(staging);
+    discardStagedFolder(out);
   } else if (!c.quiet) {
     std::fprintf(stderr, "converge: wrote %s (%.1f s)\n", c.outDir.c_str(), secondsSince(start));
   }

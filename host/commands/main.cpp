@@ -10,9 +10,27 @@
 #include "shared.h"
 #include "commands/viewer.h"
 
+#include "core/files.h"
+
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+
+// CLI::Range lets NaN through (no comparison with NaN is true): every float option uses this.
+static CLI::Validator finiteRange(float lo, float hi) {
+  std::string range = "[" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) {
+        char* end = nullptr;
+        float value = std::strtof(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(value) || value < lo || value > hi)
+          return text + ": expected a finite number in " + range;
+        return std::string();
+      },
+      "FLOAT in " + range);
+}
 
 static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--scene", o.scenePath, "scene file (TOML)")->required();
@@ -22,9 +40,9 @@ static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--pixel-filter", o.pixelFilter, "supersample's pixel filter: box (default) or gaussian (radius 1.5, sigma 0.5)")
       ->check(CLI::IsMember({"box", "gaussian"}));
   cmd->add_option("--max-aniso", o.settings.maxAniso, "ewa / ewa-approx eccentricity clamp (default 16)")
-      ->check(CLI::Range(1.0f, 64.0f));
+      ->check(finiteRange(1.0f, 64.0f));
   cmd->add_option("--lod-bias", o.settings.lodBias, "LOD bias added to D (sampler mipLodBias for hw-*)")
-      ->check(CLI::Range(-16.0f, 16.0f));
+      ->check(finiteRange(-16.0f, 16.0f));
   cmd->add_option("--derivs", o.derivs, "manual filters' derivatives: fine (dFdxFine) or coarse (2x2 quad, as lavapipe)")
       ->check(CLI::IsMember({"fine", "coarse"}));
   cmd->add_flag("--affine", o.affine, "interpolate uv affinely in screen space (shows the perspective error)");
@@ -74,6 +92,10 @@ static bool checkRenderOptions(RenderCommand& cmd, const FilterInfo*& filter) {
     printError("--out " + cmd.out + ": the name must end in .png (sRGB 8-bit) or .exr (linear half)");
     return false;
   }
+  if (!checkOutputFile(cmd.out, error)) { // before any work: a missing or read-only folder is bad input
+    printError("--out " + error);
+    return false;
+  }
   if (!cmd.costOf.empty()) {
     const FilterInfo* of = findFilter(cmd.costOf);
     bool known = of && (of->shaderId == tf::kFilterTrilinear || of->family == FilterFamily::Aniso ||
@@ -109,10 +131,14 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   bool rendered = cmd.accumulate > 0
                       ? renderAccumulated(session.renderer, *filter, cmd.common.settings, cmd.accumulate, cmd.ema, output, error)
                       : renderFilter(session.renderer, *filter, cmd.common.settings, output, error);
-  if (!rendered ||
-      !writeImage(output.color, cmd.out, error)) {
+  if (!rendered) {
     printError(error);
     code = kExitBadInput;
+  } else if ((code = checkRenderOutput(output, scene, error)) != kExitOk) {
+    printError(error);
+  } else if (!writeImage(output.color, cmd.out, error)) { // a full disk: a failure during work
+    printError(error);
+    code = kExitFailure;
   } else if (cmd.common.settings.time) {
     std::printf("%s %s %dx%d: %.3f ms (median of %d frames)\n", scene.name.c_str(), filter->name, scene.width,
                 scene.height, output.gpuMs, cmd.common.settings.frames);
@@ -120,7 +146,31 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   return closeRenderer(session, code);
 }
 
-int main(int argc, char** argv) {
+/// On a parse error: when the command line names no command, or one that does not exist, says so
+/// with the list of commands and returns true (CLI11 only says "A subcommand is required"); for a
+/// known command returns false, and CLI11's own message is the right one.
+static bool reportUnknownCommand(const CLI::App& app, int argc, char** argv) {
+  std::string names;
+  bool known = false;
+  std::string first; // the first argument that is not an option (or --device's value)
+  for (int i = 1; i < argc && first.empty(); ++i) {
+    std::string arg = argv[i];
+    if (arg == "--device") ++i;
+    else if (!arg.empty() && arg[0] != '-') first = arg;
+  }
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || sub->get_name() == first;
+  }
+  if (known) return false;
+  if (first.empty())
+    printError("a command is required (commands: " + names + "; texfilter --help)");
+  else
+    printError("unknown command '" + first + "' (commands: " + names + "; texfilter --help)");
+  return true;
+}
+
+static int runCommands(int argc, char** argv) {
   CLI::App app{"texfilter: texture filtering by hand, compared with the hardware sampler and the truth"};
   app.require_subcommand(1);
   app.fallthrough(); // --device may also follow the subcommand
@@ -139,7 +189,7 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--accumulate", render.accumulate, "average N frames (frame indices --frame .. --frame + N - 1; plain mean)")
       ->check(CLI::Range(1, 65536));
   renderCmd->add_option("--ema", render.ema, "with --accumulate: exponential moving average, newest frame's weight A")
-      ->check(CLI::Range(1e-6, 1.0));
+      ->check(finiteRange(1e-6f, 1.0f));
   renderCmd->add_flag("--time", render.common.settings.time, "measure the draw with timestamp queries and print it");
   renderCmd->add_option("--frames", render.common.settings.frames, "frames drawn (median time; default 1, 7 with --time)")
       ->check(CLI::Range(1, 32));
@@ -200,7 +250,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    printError(std::string(e.what()) + " (run with --help for more information)");
+    if (!reportUnknownCommand(app, argc, argv)) printError(std::string(e.what()) + " (run with --help for more information)");
     return kExitBadInput;
   }
 
@@ -220,3 +270,13 @@ int main(int argc, char** argv) {
   if (*viewCmd) return runView(view, deviceName);
   return kExitBadInput;
 }
+
+int runCommandLine(int argc, char** argv) {
+  return runGuarded([&] { return runCommands(argc, argv); });
+}
+
+// The fuzz test (tests/fuzz) runs the command line in forked children of one process, without
+// paying the ~0.3 s of loading texfilter's libraries per run: it builds this file without main().
+#ifndef TEXFILTER_NO_MAIN
+int main(int argc, char** argv) { return runCommandLine(argc, argv); }
+#endif

@@ -2,11 +2,11 @@
 // camera moves (renderer.viewProj), the truth is rendered, then every filter; each filter's RMSE
 // against that truth and its flicker term are taken at once and the frame goes into its GIF, so
 // memory holds one frame per filter (plus the few the strip shows), whatever the frame count.
-// Everything is written into a staging folder and published at the end (commands/staging.h).
+// Everything is written into a staging folder and published at the end, all or nothing (core/files.h).
 #include "commands/sequence.h"
+#include "core/files.h"
 
 #include "commands/plots.h"
-#include "commands/staging.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
 #include "core/sheet.h"
@@ -45,7 +45,7 @@ struct Track {
 struct Sequence {
   const SequenceCommand* command = nullptr;
   RenderSession session; // scene, device, renderer (openRenderer)
-  Staging staging;
+  StagedFolder out; // the output folder, published at the end (core/files.h)
   int frames = 0;
   std::vector<int> stripFrames;
   Track truth;
@@ -94,12 +94,12 @@ bool parseFilters(std::vector<const FilterInfo*>& filters, const std::string& li
   return !filters.empty();
 }
 
-std::string frameFolder(const Sequence& s, const Track& t) { return s.staging.folder + "/" + t.filter->name; }
+std::string frameFolder(const Sequence& s, const Track& t) { return s.out.staging + "/" + t.filter->name; }
 
 bool beginTrack(Sequence& s, Track& t, const FilterInfo* filter, std::string& error) {
   t.filter = filter;
   t.isTruth = filter->family == FilterFamily::Supersample;
-  std::string gifPath = s.staging.folder + "/" + filter->name + ".gif";
+  std::string gifPath = s.out.staging + "/" + filter->name + ".gif";
   if (!beginGif(t.gif, gifPath, s.session.renderer.width, s.session.renderer.height, kGifFramesPerSecond, error)) return false;
   std::error_code ec;
   if (s.command->keepFrames && !std::filesystem::create_directory(frameFolder(s, t), ec)) {
@@ -247,7 +247,7 @@ bool writeStrip(const Sequence& s, std::string& error) {
     }
   }
   ImageF strip = contactSheet(tiles, int(s.stripFrames.size()), kStripTileWidth);
-  return writeImage(strip, s.staging.folder + "/strip.png", error);
+  return writeImage(strip, s.out.staging + "/strip.png", error);
 }
 
 bool finishTracks(Sequence& s, std::string& error) {
@@ -264,9 +264,9 @@ void abandonTracks(Sequence& s) {
 
 // report.json, then the plots drawn from it, then report.json again with what became of them.
 bool writeReportAndPlots(Sequence& s, json report, std::string& error) {
-  std::string reportPath = s.staging.folder + "/report.json";
+  std::string reportPath = s.out.staging + "/report.json";
   if (!writeJsonFile(reportPath, report, error)) return false;
-  PlotResult plots = runPlotScript("sequence", {reportPath, s.staging.folder});
+  PlotResult plots = runPlotScript("sequence", {reportPath, s.out.staging});
   if (plots.status == PlotStatus::Failed) {
     error = plots.message;
     return false;
@@ -325,25 +325,31 @@ int runSequence(SequenceCommand& c, const std::string& deviceName) {
   // Only the aniso family reads the ripmap atlas (4x the base level's memory): build it for them.
   request.withRipmap = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return f->family == FilterFamily::Aniso; });
   request.beforeDevice = [&](DeviceOptions&) { // the frame count and the output folder, once the scene is known good
-    if (resolveFrames(s, error) && beginStaging(s.staging, c.outDir, error)) return int(kExitOk);
-    printError(error);
+    if (!resolveFrames(s, error)) {
+      printError(error);
+      return int(kExitBadInput);
+    }
+    if (beginStagedFolder(s.out, c.outDir, error)) return int(kExitOk);
+    printError("--out " + error);
     return int(kExitBadInput);
   };
   int code = openRenderer(s.session, c.common, deviceName, request);
   if (code != kExitOk) {
-    discardStaging(s.staging);
+    discardStagedFolder(s.out);
     return code;
   }
   for (const FilterInfo* f : filters) s.filters.push_back(Track{f});
   code = renderAndWrite(s, start, error);
-  if (code == kExitOk && !publishStaging(s.staging, error)) code = kExitFailure;
+  if (code == kExitOk && !publishStagedFolder(s.out, error))
+    code = s.out.blocked ? kExitBadInput : kExitFailure; // something of the user's in the way is bad input
   if (code == kExitOk && !c.quiet)
     std::fprintf(stderr, "sequence: wrote %s (%d frames, %zu filters, %.1f s)\n", c.outDir.c_str(), s.frames,
                  s.filters.size(), secondsSince(start));
   if (code != kExitOk) {
+    nameTargetInError(s.out, error); // before the staging folder is gone
     printError(error);
     abandonTracks(s);
-    discardStaging(s.staging);
+    discardStagedFolder(s.out);
   }
   return closeRenderer(s.session, code);
 }

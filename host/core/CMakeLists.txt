@@ -7,6 +7,7 @@ add_library(texfilter_core STATIC
   geometry.cpp
   textures.cpp
   image_io.cpp
+  files.cpp
   reference.cpp
   reference_ewa.cpp
   reference_bicubic.cpp

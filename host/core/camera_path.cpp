@@ -172,22 +172,13 @@ CameraDesc cameraAtFrame(const Scene& scene, int frame, int frames) {
   return camera;
 }
 
-std::string cameraViewProblem(const CameraDesc& camera) {
-  if (camera.eye == camera.target)
-    return "eye and target coincide";
-  // up must have a component across the view direction, or lookAt has no defined roll.
-  glm::vec3 dir = glm::normalize(camera.target - camera.eye);
-  float upLength = glm::length(camera.up);
-  if (!(upLength > 0.0f) || glm::length(glm::cross(dir, camera.up / upLength)) < 1e-4f)
-    return "up is zero or parallel to the view direction (target - eye)";
-  return "";
-}
-
 std::string pathProblem(const Scene& scene, int frames) {
+  const float aspect = float(scene.width) / float(scene.height);
   for (int frame = 0; frame < frames; ++frame) {
-    std::string problem = cameraViewProblem(cameraAtFrame(scene, frame, frames));
+    const char* key = "";
+    std::string problem = cameraProblem(cameraAtFrame(scene, frame, frames), aspect, key);
     if (!problem.empty())
-      return "at frame " + std::to_string(frame) + " of " + std::to_string(frames) + ": " + problem;
+      return "at frame " + std::to_string(frame) + " of " + std::to_string(frames) + ": " + key + ": " + problem;
   }
   return "";
 }

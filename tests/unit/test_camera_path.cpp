@@ -184,10 +184,10 @@ TEST(CameraPathErrors, KeyframesValues) {
 TEST(CameraPathErrors, EveryFrameMustHaveADefinedView) {
   // Straight above the target at the last frame: up (y) is parallel to the view direction there.
   expectPathError("[path]\nkind = \"keyframes\"\nframes = 3\n[[path.key]]\neye = [0, 5, 0]\ntarget = [0, 0, 0]\n", 9,
-              "[path]: at frame 2 of 3: up is zero or parallel to the view direction");
+              "[path]: at frame 2 of 3: up: must be non-zero and not parallel to the view direction");
   // Eye and target swap places: half way, frame 2 of 5, they meet.
   expectPathError("[path]\nkind = \"keyframes\"\nframes = 5\n[[path.key]]\neye = [0, 0, 0]\ntarget = [0, 1, 4]\n", 9,
-              "[path]: at frame 2 of 5: eye and target coincide");
+              "[path]: at frame 2 of 5: target: must differ from eye");
   // The same path sampled at 4 frames never lands on the bad point: pathProblem checks what is rendered.
   Scene scene = parseOk("[path]\nkind = \"keyframes\"\nframes = 4\n[[path.key]]\neye = [0, 0, 0]\ntarget = [0, 1, 4]\n");
   EXPECT_EQ(pathProblem(scene, 4), "");
