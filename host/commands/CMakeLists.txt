@@ -3,7 +3,7 @@
 add_library(texfilter_commands STATIC
   cli.cpp
   compare.cpp
-  compare_page.cpp
+  report_pages.cpp
   bench.cpp
   staging.cpp
   plots.cpp

@@ -2,7 +2,7 @@
 // staging folder inside DIR (commands/staging.h) and moves the files in at the end: a failure leaves nothing half-written.
 #include "commands/compare.h"
 
-#include "commands/compare_page.h"
+#include "commands/report_pages.h"
 #include "gpu/filters.h"
 #include "core/image_io.h"
 #include "core/metrics.h"

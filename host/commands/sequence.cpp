@@ -6,6 +6,7 @@
 #include "commands/sequence.h"
 
 #include "commands/plots.h"
+#include "commands/report_pages.h"
 #include "commands/staging.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
@@ -259,7 +260,8 @@ void abandonTracks(Sequence& s) {
   for (Track& t : s.filters) abandonGif(t.gif);
 }
 
-// report.json, then the plots drawn from it, then report.json again with what became of them.
+// report.json, then the plots drawn from it, then report.json again with what became of them, and
+// index.html (commands/report_pages.h).
 bool writeReportAndPlots(Sequence& s, json report, std::string& error) {
   std::string reportPath = s.staging.folder + "/report.json";
   if (!writeJsonFile(reportPath, report, error)) return false;
@@ -274,7 +276,7 @@ bool writeReportAndPlots(Sequence& s, json report, std::string& error) {
   report["plots"] = {{"status", drawn ? "drawn" : "skipped"},
                      {"files", drawn ? json({"error.png", "flicker.png"}) : json::array()},
                      {"message", plots.message}};
-  return writeJsonFile(reportPath, report, error);
+  return writeJsonFile(reportPath, report, error) && writeSequencePage(s.staging.folder, report, error);
 }
 
 void printSummary(const Sequence& s) {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -217,6 +218,10 @@ TEST(Sequence, WithoutMatplotlibWarnsAndKeepsTheNumbers) {
   EXPECT_EQ(report["plots"]["status"], "skipped");
   EXPECT_FALSE(fs::exists(dir / "error.png"));
   EXPECT_TRUE(fs::is_regular_file(dir / "hw-nearest.gif"));
+  // The report page is still written, and says why it has no plots.
+  std::ifstream pageFile(dir / "index.html");
+  std::string page((std::istreambuf_iterator<char>(pageFile)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("no plots: "), std::string::npos) << "index.html: the missing plots are not explained";
 
   // A missing plotting script is a broken install: exit 1, nothing published.
   fs::path broken = freshDir("no-script");

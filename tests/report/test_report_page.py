@@ -22,6 +22,11 @@
    runner exits 1 and prints the path of its page,
    whose table has the failing filter with the threshold that failed, and whose four layers
    (a, e, d, h) load.
+3. `texfilter sequence` on plane-dolly, 4 frames at 96x54 with two filters, then its page: one row
+   per filter, keys f and t show <filter>.gif and supersample.gif loaded at their size, strip.png
+   and the plots report.json lists are figures, every file linked, nothing outside the folder, the
+   GIF plays (the viewport changes by itself), no console error, a screenshot not blank
+   (DIR/sequence-page.png).
 Exit 0 pass, 1 fail, 77 skip (no chromium, or no Vulkan device).
 """
 import argparse
@@ -222,23 +227,35 @@ def check_screenshot(browser, path):
     check(hi - lo > 0.5 and stddev > 0.05, "screenshot %s not blank (luma %.2f..%.2f, stddev %.3f)" % (path, lo, hi, stddev))
 
 
-def test_compare(args):
-    out = os.path.join(args.out, "compare")
+def run_command(command, out, what):
+    """Runs a texfilter command that writes `out` afresh; its report.json, or None if it failed."""
     shutil.rmtree(out, ignore_errors=True)
-    command = [args.texfilter, "compare", "--scene", os.path.join(SOURCE, "scenes/plane.toml"), "--out", out,
-               "--width", "192", "--height", "108", "--spp", "4", "--filters", ",".join(FILTERS), "--quiet"]
     code = subprocess.call(command)
     if code == 77:
-        print("SKIP: no usable Vulkan device for compare")
+        print("SKIP: no usable Vulkan device for " + what)
         sys.exit(77)
-    if not check(code == 0, "compare exits 0"):
-        return
+    if not check(code == 0, what + " exits 0"):
+        return None
     with open(os.path.join(out, "report.json")) as f:
-        report = json.load(f)
+        return json.load(f)
+
+
+def open_page(browser, out, report):
+    """Opens out/index.html and checks its table has one row per filter of report.json."""
+    browser.open("file://" + os.path.join(out, "index.html"))
+    browser.wait_for("!!document.querySelector('#metrics tbody tr')", what="the table")
+    check_rows(browser, report)
+
+
+def test_compare(args):
+    out = os.path.join(args.out, "compare")
+    command = [args.texfilter, "compare", "--scene", os.path.join(SOURCE, "scenes/plane.toml"), "--out", out,
+               "--width", "192", "--height", "108", "--spp", "4", "--filters", ",".join(FILTERS), "--quiet"]
+    report = run_command(command, out, "compare")
+    if report is None:
+        return
     with headless.Browser(1400, 900) as browser:
-        browser.open("file://" + os.path.join(out, "index.html"))
-        browser.wait_for("!!document.querySelector('#metrics tbody tr')", what="the table")
-        check_rows(browser, report)
+        open_page(browser, out, report)
         check_page_files(browser, out)
         check_local_only(browser, os.path.join(out, "index.html"))
         check_flips(browser, out, report, FILTERS)
@@ -247,6 +264,49 @@ def test_compare(args):
         check_sort(browser, report, "GPU ms", lambda f: f["gpu_ms"])
         check_screenshot(browser, os.path.join(args.out, "compare-page.png"))
         check_problems(browser, "compare page")
+
+
+SEQUENCE_FILTERS = ["hw-trilinear", "trilinear"]
+
+
+def test_sequence(args):
+    """The page of a 4-frame sequence: one row per filter, the GIF layers and figures load, the
+    GIFs play (the viewport changes by itself), nothing outside the folder."""
+    out = os.path.join(args.out, "sequence")
+    command = [args.texfilter, "sequence", "--scene", os.path.join(SOURCE, "scenes/plane-dolly.toml"), "--out", out,
+               "--frames", "4", "--width", "96", "--height", "54", "--spp", "2",
+               "--filters", ",".join(SEQUENCE_FILTERS), "--quiet"]
+    report = run_command(command, out, "sequence")
+    if report is None:
+        return
+    with headless.Browser(1400, 900) as browser:
+        open_page(browser, out, report)
+        for name in SEQUENCE_FILTERS:
+            r = browser.rect('#metrics tbody tr[data-name="%s"]' % name)
+            browser.click(r["x"] + 10, r["y"] + r["height"] / 2)
+            for key, want in (("f", name + ".gif"), ("t", "supersample.gif")):
+                browser.key(key)
+                wait_loaded(browser, "#viewer-base")
+                s = shown(browser)
+                check(s["src"] == want and (s["w"], s["h"]) == (96, 54),
+                      "sequence %s: key %s shows %s (%dx%d)" % (name, key, s["src"], s["w"], s["h"]))
+        figures = browser.evaluate("Array.from(document.querySelectorAll('.figures img')).map((i) => i.getAttribute('src'))")
+        want = ["strip.png"] + (report["plots"]["files"] if report["plots"]["status"] == "drawn" else [])
+        check(all(f in figures for f in want), "sequence figures: %s (want %s)" % (", ".join(figures), ", ".join(want)))
+        check_page_files(browser, out)
+        check_local_only(browser, os.path.join(out, "index.html"))
+        # The GIF plays: the viewport changes by itself within a few frames (10 per second).
+        browser.key("z")
+        first = viewport_pixels(browser)
+        deadline = time.monotonic() + 5
+        changed = 0.0
+        while time.monotonic() < deadline and changed == 0.0:
+            time.sleep(0.1)
+            now = viewport_pixels(browser)
+            changed = sum(a != b for a, b in zip(first, now)) / len(first)
+        check(changed > 0, "the truth's GIF plays: %.1f%% of the viewport's bytes changed" % (100 * changed))
+        check_screenshot(browser, os.path.join(args.out, "sequence-page.png"))
+        check_problems(browser, "sequence page")
 
 
 def write_case(folder, filt):
@@ -315,6 +375,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     start = time.monotonic()
     test_compare(args)
+    test_sequence(args)
     test_failing_case(args)
     print("%d failure(s) in %.1f s" % (len(failures), time.monotonic() - start))
     return 1 if failures else 0
