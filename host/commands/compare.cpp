@@ -3,7 +3,7 @@
 // half-written, and no empty DIR.
 #include "commands/compare.h"
 
-#include "commands/compare_page.h"
+#include "commands/report_pages.h"
 #include "gpu/filters.h"
 #include "core/files.h"
 #include "core/image_io.h"

@@ -7,6 +7,7 @@
 #include "core/files.h"
 
 #include "commands/plots.h"
+#include "commands/report_pages.h"
 #include "core/image_io.h"
 #include "core/metrics.h"
 #include "core/sheet.h"
@@ -262,7 +263,8 @@ void abandonTracks(Sequence& s) {
   for (Track& t : s.filters) abandonGif(t.gif);
 }
 
-// report.json, then the plots drawn from it, then report.json again with what became of them.
+// report.json, then the plots drawn from it, then report.json again with what became of them, and
+// index.html (commands/report_pages.h).
 bool writeReportAndPlots(Sequence& s, json report, std::string& error) {
   std::string reportPath = s.out.staging + "/report.json";
   if (!writeJsonFile(reportPath, report, error)) return false;
@@ -277,7 +279,7 @@ bool writeReportAndPlots(Sequence& s, json report, std::string& error) {
   report["plots"] = {{"status", drawn ? "drawn" : "skipped"},
                      {"files", drawn ? json({"error.png", "flicker.png"}) : json::array()},
                      {"message", plots.message}};
-  return writeJsonFile(reportPath, report, error);
+  return writeJsonFile(reportPath, report, error) && writeSequencePage(s.out.staging, report, error);
 }
 
 void printSummary(const Sequence& s) {
