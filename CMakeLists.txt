@@ -14,6 +14,7 @@ find_package(PkgConfig REQUIRED)
 # Bookworm's OpenImageIOConfig.cmake names a missing opencv4 include dir: use pkg-config instead.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_package(nlohmann_json REQUIRED)
 
 # ---------------------------------------------------------------------------------------------

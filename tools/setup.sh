@@ -12,6 +12,7 @@ PACKAGES=(
   libopenimageio-dev openimageio-tools fonts-dejavu-core
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev
+  libassimp-dev assimp-testmodels
 )
 
 missing=()

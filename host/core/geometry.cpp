@@ -57,6 +57,8 @@ void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh) {
     pushQuad(triangles, p, uv);
     break;
   }
+  case MeshKind::File: // loaded with the scene: its parts hold the triangles
+    break;
   case MeshKind::Cylinder: {
     // Around the z axis from z = start to z = start - length; each segment's quad is listed so that
     // its normal points to the axis (counter-clockwise seen from inside).
@@ -73,6 +75,21 @@ void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh) {
     }
     break;
   }
+  }
+}
+
+void buildDrawList(const Scene& scene, std::vector<Vertex>& triangles, std::vector<DrawBatch>& batches) {
+  triangles.clear();
+  batches.clear();
+  for (int t = 0; t < int(scene.textures.size()); ++t) {
+    DrawBatch batch = {uint32_t(triangles.size()), 0, t};
+    for (const MeshDesc& mesh : scene.meshes) {
+      if (mesh.kind != MeshKind::File && mesh.texture == t) appendMeshTriangles(triangles, mesh);
+      for (const MeshPart& part : mesh.parts)
+        if (part.texture == t) triangles.insert(triangles.end(), part.triangles.begin(), part.triangles.end());
+    }
+    batch.vertexCount = uint32_t(triangles.size()) - batch.firstVertex;
+    if (batch.vertexCount > 0) batches.push_back(batch);
   }
 }
 

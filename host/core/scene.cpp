@@ -2,8 +2,10 @@
 // (core/toml_read.h); the triangles and the camera matrix are core/geometry.cpp's.
 #include "core/scene.h"
 
+#include "core/scene_file_mesh.h"
 #include "core/toml_read.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -85,16 +87,29 @@ bool parseCamera(ParseContext& ctx, const toml::table& t, CameraDesc& cam) {
   return true;
 }
 
-bool parseTexture(ParseContext& ctx, const toml::table& t, TextureDesc& tex) {
-  if (!checkKeys(ctx, t, "[texture]", {"kind", "size", "squares", "path", "srgb", "wrap"}))
+// One [texture] table, or one of the [[texture]] tables (`table` names it in messages; named: the
+// name key is required).
+bool parseTexture(ParseContext& ctx, const toml::table& t, const std::string& table, bool named, TextureDesc& tex) {
+  if (!checkKeys(ctx, t, table, {"name", "kind", "size", "squares", "path", "srgb", "wrap"}))
     return false;
   int tableLine = lineOf(t, 1);
+  tex.name = "default";
+  tex.label = table;
+  if (const toml::node* n = t.get("name")) {
+    if (!readString(ctx, *n, table + " name", tex.name))
+      return false;
+    if (tex.name.empty())
+      return fail(ctx, lineOf(*n, tableLine), table + " name = \"\": must not be empty");
+    tex.label = table + " \"" + tex.name + "\"";
+  } else if (named) {
+    return fail(ctx, tableLine, table + ": missing required key name (a string meshes refer to with texture = \"...\")");
+  }
   const toml::node* kindNode = t.get("kind");
   if (!kindNode)
     return fail(ctx, tableLine,
-                "[texture]: missing required key kind (\"checker\" | \"zoneplate\" | \"miplevels\" | \"file\")");
+                table + ": missing required key kind (\"checker\" | \"zoneplate\" | \"miplevels\" | \"file\")");
   int kind = 0;
-  if (!readEnum(ctx, *kindNode, "[texture] kind", {"checker", "zoneplate", "miplevels", "file"}, kind))
+  if (!readEnum(ctx, *kindNode, table + " kind", {"checker", "zoneplate", "miplevels", "file"}, kind))
     return false;
   tex.kind = TextureKind(kind);
 
@@ -103,7 +118,7 @@ bool parseTexture(ParseContext& ctx, const toml::table& t, TextureDesc& tex) {
     const toml::node* n = t.get(key);
     if (!n || allowed)
       return true;
-    return fail(ctx, lineOf(*n, tableLine), keyValue(std::string("[texture] ") + key, *n) +
+    return fail(ctx, lineOf(*n, tableLine), keyValue(table + " " + key, *n) +
                                                 ": only valid for kind " + kinds + ", not " +
                                                 showValue(*kindNode));
   };
@@ -113,29 +128,29 @@ bool parseTexture(ParseContext& ctx, const toml::table& t, TextureDesc& tex) {
       !onlyFor("path", isFile, "\"file\""))
     return false;
 
-  if (auto n = t.get("size"); n && !readInt(ctx, *n, "[texture] size", 1, kMaxTextureSize, tex.size))
+  if (auto n = t.get("size"); n && !readInt(ctx, *n, table + " size", 1, kMaxTextureSize, tex.size))
     return false;
   if (auto n = t.get("squares")) {
-    if (!readInt(ctx, *n, "[texture] squares", 1, kMaxTextureSize, tex.squares))
+    if (!readInt(ctx, *n, table + " squares", 1, kMaxTextureSize, tex.squares))
       return false;
     if (tex.squares > tex.size)
-      return fail(ctx, lineOf(*n, tableLine), keyValue("[texture] squares", *n) + ": must be <= size (" +
+      return fail(ctx, lineOf(*n, tableLine), keyValue(table + " squares", *n) + ": must be <= size (" +
                                                   std::to_string(tex.size) + ")");
   }
-  if (auto n = t.get("srgb"); n && !readBool(ctx, *n, "[texture] srgb", tex.srgb))
+  if (auto n = t.get("srgb"); n && !readBool(ctx, *n, table + " srgb", tex.srgb))
     return false;
   if (auto n = t.get("wrap")) {
     int wrap = 0;
-    if (!readEnum(ctx, *n, "[texture] wrap", {"repeat", "clamp", "mirror"}, wrap))
+    if (!readEnum(ctx, *n, table + " wrap", {"repeat", "clamp", "mirror"}, wrap))
       return false;
     tex.wrap = WrapMode(wrap);
   }
   if (isFile) {
     const toml::node* n = t.get("path");
     if (!n)
-      return fail(ctx, tableLine, "[texture]: missing required key path (kind \"file\")");
+      return fail(ctx, tableLine, table + ": missing required key path (kind \"file\")");
     std::string relative;
-    if (!readString(ctx, *n, "[texture] path", relative))
+    if (!readString(ctx, *n, table + " path", relative))
       return false;
     // Relative paths are taken from the scene file's folder, not the working directory.
     std::filesystem::path resolved = std::filesystem::path(ctx.source).parent_path() / relative;
@@ -143,9 +158,37 @@ bool parseTexture(ParseContext& ctx, const toml::table& t, TextureDesc& tex) {
     resolved = std::filesystem::absolute(resolved, ec).lexically_normal();
     std::ifstream probe(resolved, std::ios::binary);
     if (relative.empty() || !std::filesystem::is_regular_file(resolved, ec) || !probe)
-      return fail(ctx, lineOf(*n, tableLine), keyValue("[texture] path", *n) + ": cannot read texture file " +
+      return fail(ctx, lineOf(*n, tableLine), keyValue(table + " path", *n) + ": cannot read texture file " +
                                                   resolved.string());
     tex.path = resolved.string();
+  }
+  return true;
+}
+
+// [texture] (one table) or [[texture]] (named tables, each with a unique name), or neither when
+// every mesh is a file mesh with its materials' textures.
+bool parseTextures(ParseContext& ctx, const toml::table& doc, Scene& scene) {
+  const toml::node* node = doc.get("texture");
+  if (!node)
+    return true;
+  if (const toml::table* table = node->as_table()) {
+    scene.textures.emplace_back();
+    return parseTexture(ctx, *table, "[texture]", false, scene.textures.back());
+  }
+  const toml::array* array = node->as_array();
+  if (!array || array->empty() || !array->is_array_of_tables())
+    return fail(ctx, lineOf(*node, 1), std::string("texture: expected a [texture] table or [[texture]] tables, got ") +
+                                           typeName(*node));
+  for (size_t i = 0; i < array->size(); ++i) {
+    const toml::table& table = *(*array)[i].as_table();
+    TextureDesc tex;
+    if (!parseTexture(ctx, table, "[[texture]] #" + std::to_string(i + 1), true, tex))
+      return false;
+    for (const TextureDesc& other : scene.textures)
+      if (other.name == tex.name)
+        return fail(ctx, lineOf(*table.get("name"), lineOf(table, 1)),
+                    "[[texture]] #" + std::to_string(i + 1) + " name = \"" + tex.name + "\": used by an earlier [[texture]]");
+    scene.textures.push_back(tex);
   }
   return true;
 }
@@ -173,7 +216,24 @@ bool readRepeat(ParseContext& ctx, const toml::node& node, const std::string& wh
   return true;
 }
 
-bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& mesh) {
+// texture = "name": the index of that named texture in scene.textures.
+bool readTextureName(ParseContext& ctx, const toml::node& node, const std::string& what, const Scene& scene, int& out) {
+  std::string wanted;
+  if (!readString(ctx, node, what, wanted))
+    return false;
+  for (size_t i = 0; i < scene.textures.size(); ++i)
+    if (!scene.textures[i].name.empty() && scene.textures[i].name == wanted) {
+      out = int(i);
+      return true;
+    }
+  std::string names;
+  for (const TextureDesc& t : scene.textures)
+    if (!t.name.empty()) names += (names.empty() ? "\"" : ", \"") + t.name + "\"";
+  return fail(ctx, lineOf(node, 1), keyValue(what, node) + ": no texture of that name (the scene has " +
+                                        (names.empty() ? std::string("none") : names) + ")");
+}
+
+bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& mesh, Scene& scene) {
   std::string name = "[[mesh]] #" + std::to_string(index + 1);
   const toml::table* t = node.as_table();
   if (!t)
@@ -181,22 +241,36 @@ bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& m
   int tableLine = lineOf(*t, 1);
   const toml::node* kindNode = t->get("kind");
   if (!kindNode)
-    return fail(ctx, tableLine, name + ": missing required key kind (\"plane\" | \"quad\" | \"cylinder\")");
+    return fail(ctx, tableLine, name + ": missing required key kind (\"plane\" | \"quad\" | \"cylinder\" | \"file\")");
   int kind = 0;
-  if (!readEnum(ctx, *kindNode, name + " kind", {"plane", "quad", "cylinder"}, kind))
+  if (!readEnum(ctx, *kindNode, name + " kind", {"plane", "quad", "cylinder", "file"}, kind))
     return false;
   mesh.kind = MeshKind(kind);
   std::string prefix = name + " (" + showValue(*kindNode) + ")";
-  bool keysOk = mesh.kind == MeshKind::Plane ? checkKeys(ctx, *t, prefix, {"kind", "size", "repeat", "rotate_deg"})
-                : mesh.kind == MeshKind::Quad
-                    ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "center", "extent", "axis_u", "axis_v"})
-                    : checkKeys(ctx, *t, prefix, {"kind", "repeat", "radius", "length", "start", "segments"});
+  bool keysOk =
+      mesh.kind == MeshKind::Plane ? checkKeys(ctx, *t, prefix, {"kind", "size", "repeat", "rotate_deg", "texture"})
+      : mesh.kind == MeshKind::Quad
+          ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "center", "extent", "axis_u", "axis_v", "texture"})
+      : mesh.kind == MeshKind::Cylinder
+          ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "radius", "length", "start", "segments", "texture"})
+          : checkKeys(ctx, *t, prefix, TF_FILE_MESH_KEYS);
   if (!keysOk)
     return false;
+  // The mesh's texture: texture = "name", else (primitives) the scene's first texture; a file
+  // mesh without it draws each material with the material's own texture.
+  int texture = -1;
+  if (auto n = t->get("texture"); n && !readTextureName(ctx, *n, name + " texture", scene, texture))
+    return false;
+  if (auto n = t->get("repeat"); n && !readRepeat(ctx, *n, name + " repeat", mesh.repeat))
+    return false;
+  if (mesh.kind == MeshKind::File)
+    return parseFileMesh(ctx, *t, name, texture, mesh, scene);
+  if (texture < 0 && scene.textures.empty())
+    return fail(ctx, tableLine, prefix + ": has no texture: add a [texture] table (or [[texture]] tables and "
+                                         "texture = \"name\")");
+  mesh.texture = std::max(texture, 0);
   auto key = [&](const char* k) { return name + " " + k; };
 
-  if (auto n = t->get("repeat"); n && !readRepeat(ctx, *n, key("repeat"), mesh.repeat))
-    return false;
   if (auto n = t->get("size");
       n && (!readFloat(ctx, *n, key("size"), mesh.size) || !requirePositive(ctx, *n, key("size"), mesh.size)))
     return false;
@@ -255,9 +329,9 @@ bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
   if (auto n = doc.get("description"); n && !readString(ctx, *n, "description", scene.description))
     return false;
 
-  const toml::table *output, *camera, *texture, *render;
+  const toml::table *output, *camera, *render;
   if (!getTable(ctx, doc, "output", output) || !getTable(ctx, doc, "camera", camera) ||
-      !getTable(ctx, doc, "texture", texture) || !getTable(ctx, doc, "render", render))
+      !getTable(ctx, doc, "render", render))
     return false;
   if (output && !parseOutput(ctx, *output, scene))
     return false;
@@ -265,9 +339,7 @@ bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
     return fail(ctx, 1, "missing required table [camera]");
   if (!parseCamera(ctx, *camera, scene.camera))
     return false;
-  if (!texture)
-    return fail(ctx, 1, "missing required table [texture]");
-  if (!parseTexture(ctx, *texture, scene.texture))
+  if (!parseTextures(ctx, doc, scene))
     return false;
   if (render && !parseRender(ctx, *render, scene))
     return false;
@@ -280,10 +352,11 @@ bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
     return fail(ctx, lineOf(*meshes, 1), std::string("mesh: expected one or more [[mesh]] tables, got ") + typeName(*meshes));
   for (size_t i = 0; i < array->size(); ++i) {
     MeshDesc mesh;
-    if (!parseMesh(ctx, (*array)[i], int(i), mesh))
+    if (!parseMesh(ctx, (*array)[i], int(i), mesh, scene))
       return false;
-    scene.meshes.push_back(mesh);
+    scene.meshes.push_back(std::move(mesh));
   }
+  scene.texture = scene.textures.at(0); // every mesh has one (parseMesh), so there is a first
   return true;
 }
 

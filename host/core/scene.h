@@ -3,12 +3,13 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 enum class TextureKind { Checker, Zoneplate, Miplevels, File };
 enum class WrapMode { Repeat = 0, Clamp = 1, Mirror = 2 }; // values match shared.h kWrap*
-enum class MeshKind { Plane, Quad, Cylinder };
+enum class MeshKind { Plane, Quad, Cylinder, File };
 enum class Projection { Perspective, Orthographic };
 
 struct CameraDesc {
@@ -23,6 +24,8 @@ struct CameraDesc {
 };
 
 struct TextureDesc {
+  std::string name;      // [texture] name (default "default") or [[texture]] name; "" for a material's
+  std::string label;     // for messages: "[texture]", "[[texture]] \"ground\"", "box.gltf material \"wood\""
   TextureKind kind = TextureKind::Checker;
   int size = 512;        // procedural kinds: width = height = size
   int squares = 16;      // checker: squares per side
@@ -31,8 +34,30 @@ struct TextureDesc {
   WrapMode wrap = WrapMode::Repeat;
 };
 
+struct Vertex {
+  glm::vec3 position;
+  float pad0;
+  glm::vec2 uv;
+  glm::vec2 pad1; // std430 array stride 32 bytes, matches the GLSL struct in scene.vert
+};
+
+/// A file mesh's model matrix: T * Rz * Ry * Rx * S (core/mesh_file.h meshTransformMatrix).
+struct MeshTransform {
+  glm::vec3 translate = {0.0f, 0.0f, 0.0f};
+  glm::vec3 rotateDeg = {0.0f, 0.0f, 0.0f}; // about x, then y, then z
+  glm::vec3 scale = {1.0f, 1.0f, 1.0f};
+};
+
+/// The triangles of a file mesh drawn with one texture (one per material of the file).
+struct MeshPart {
+  std::string name;               // "mesh \"Cube\" (#1)", for messages
+  std::vector<Vertex> triangles;  // 3 vertices per triangle, in world space, uv * repeat
+  int texture = 0;                // index into Scene::textures
+};
+
 struct MeshDesc {
   MeshKind kind = MeshKind::Plane;
+  int texture = 0;                    // primitives: index into Scene::textures (texture = "name")
   glm::vec2 repeat = {1.0f, 1.0f};    // uv scale: "repeat = 4.0" or "repeat = [4.0, 2.0]"
   // plane: y = 0, x and z in [-size/2, size/2]; uv = (x/size + 1/2, z/size + 1/2) * repeat
   float size = 100.0f;
@@ -49,6 +74,11 @@ struct MeshDesc {
   float length = 20.0f;
   float start = 0.0f;
   int segments = 64;
+  // file: a model file (core/mesh_file.h) loaded when the scene is read; its triangles per material
+  std::string path;                   // absolute, resolved against the scene file's folder
+  MeshTransform transform;
+  int uvSet = 0;
+  std::vector<MeshPart> parts;
 };
 
 struct Scene {
@@ -58,16 +88,13 @@ struct Scene {
   int width = 1280;
   int height = 720;
   CameraDesc camera;
+  // Every texture the meshes use: the [texture] table or the [[texture]] tables in file order, then
+  // the file meshes' material textures (one per distinct file and wrap). texture is textures[0],
+  // what single-texture code (the CPU references) reads.
+  std::vector<TextureDesc> textures;
   TextureDesc texture;
   std::vector<MeshDesc> meshes;
   bool affineUv = false;       // [render] affine_uv: interpolate uv in screen space (the classic error)
-};
-
-struct Vertex {
-  glm::vec3 position;
-  float pad0;
-  glm::vec2 uv;
-  glm::vec2 pad1; // std430 array stride 32 bytes, matches the GLSL struct in scene.vert
 };
 
 /// Reads and validates a scene file. On error returns false and sets error to "file:line: message"
@@ -77,9 +104,20 @@ bool loadScene(Scene& scene, const std::string& path, std::string& error);
 /// Parses scene text; sourceName is used in error messages and to resolve relative texture paths.
 bool parseScene(Scene& scene, const std::string& text, const std::string& sourceName, std::string& error);
 
-/// Appends the triangles of one mesh (counter-clockwise seen from where it is meant to be seen;
+/// Appends the triangles of one primitive mesh (plane, quad, cylinder; a file mesh's are in its parts) (counter-clockwise seen from where it is meant to be seen;
 /// the harness draws without culling) to a flat triangle list: 3 vertices per triangle.
 void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh);
+
+/// A run of the flat triangle list drawn with one texture.
+struct DrawBatch {
+  uint32_t firstVertex = 0;
+  uint32_t vertexCount = 0;
+  int texture = 0; // index into Scene::textures
+};
+
+/// The whole scene as one flat triangle list grouped into one batch per texture (in the order of
+/// Scene::textures; textures no mesh uses get no batch).
+void buildDrawList(const Scene& scene, std::vector<Vertex>& triangles, std::vector<DrawBatch>& batches);
 
 /// World -> clip matrix for the camera at the given aspect ratio (Vulkan clip space: y down, z in [0,1]).
 glm::mat4 cameraViewProj(const CameraDesc& camera, float aspect);

@@ -33,8 +33,8 @@ void createDescriptors(Renderer& r) {
   setInfo.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &r.setLayout));
 
-  // One set per filter: 2 combined image samplers and 1 storage buffer each.
-  uint32_t sets = uint32_t(allFilters().size());
+  // One set per filter and texture: 2 combined image samplers and 1 storage buffer each.
+  uint32_t sets = uint32_t(allFilters().size() * std::max<size_t>(r.textures.size(), 1));
   VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * sets},
                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets}};
   VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -43,7 +43,8 @@ void createDescriptors(Renderer& r) {
   poolInfo.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &r.descriptorPool));
 
-  r.ripmapSampler = createSampler(*r.device, SamplerConfig{}, r.wrapMode, 0.0f, true);
+  // The ripmap is read with texelFetch only, so its sampler's address mode plays no part.
+  r.ripmapSampler = createSampler(*r.device, SamplerConfig{}, tf::kWrapRepeat, 0.0f, true);
 }
 
 static VkDescriptorSet allocateDescriptorSet(const Renderer& r) {
@@ -56,19 +57,19 @@ static VkDescriptorSet allocateDescriptorSet(const Renderer& r) {
   return set;
 }
 
-static VkSampler filterSampler(Renderer& r, const FilterInfo& filter, float lodBias) {
+static VkSampler filterSampler(Renderer& r, const FilterInfo& filter, float lodBias, int wrapMode) {
   // Only hw-* filters take the bias through the sampler; manual filters add it to their own D.
-  SamplerKey key = {filter.sampler, filter.family == FilterFamily::Hardware ? lodBias : 0.0f};
+  SamplerKey key = {filter.sampler, filter.family == FilterFamily::Hardware ? lodBias : 0.0f, wrapMode};
   auto found = r.samplers.find(key);
   if (found != r.samplers.end()) return found->second;
-  VkSampler sampler = createSampler(*r.device, key.config, r.wrapMode, key.lodBias, false);
+  VkSampler sampler = createSampler(*r.device, key.config, wrapMode, key.lodBias, false);
   r.samplers[key] = sampler;
   return sampler;
 }
 
-static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler sampler) {
-  VkDescriptorImageInfo textureInfo = {sampler, r.texture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkDescriptorImageInfo ripmapInfo = {r.ripmapSampler, r.ripmap.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler sampler, const GpuTexture& texture) {
+  VkDescriptorImageInfo textureInfo = {sampler, texture.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo ripmapInfo = {r.ripmapSampler, texture.ripmap.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorBufferInfo bufferInfo = {r.vertices.buffer, 0, VK_WHOLE_SIZE};
   VkWriteDescriptorSet writes[3] = {};
   for (VkWriteDescriptorSet& write : writes) {
@@ -88,12 +89,13 @@ static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler s
   vkUpdateDescriptorSets(r.device->device, 3, writes, 0, nullptr);
 }
 
-VkDescriptorSet filterDescriptorSet(Renderer& r, const FilterInfo& filter, float lodBias) {
-  Renderer::FilterSet& entry = r.filterSets[filter.name];
+VkDescriptorSet filterDescriptorSet(Renderer& r, const FilterInfo& filter, float lodBias, int texture) {
+  const GpuTexture& gpuTexture = r.textures[size_t(texture)];
+  Renderer::FilterSet& entry = r.filterSets[{filter.name, texture}];
   if (!entry.set) entry.set = allocateDescriptorSet(r);
-  VkSampler sampler = filterSampler(r, filter, lodBias);
+  VkSampler sampler = filterSampler(r, filter, lodBias, gpuTexture.wrapMode);
   if (entry.sampler != sampler) {
-    writeDescriptors(r, entry.set, sampler);
+    writeDescriptors(r, entry.set, sampler, gpuTexture);
     entry.sampler = sampler;
   }
   return entry.set;

@@ -123,19 +123,19 @@ static VkPipeline createPipeline(const Renderer& r, VkShaderModule vert, VkShade
 // Every kSpec* of shared.h has its entry below (the ids run 0 .. kSpecCount - 1).
 static_assert(tf::kSpecRipmapSrgbBytes + 1 == tf::kSpecCount, "a new kSpec* needs its line in pipelineKey");
 
-static PipelineKey pipelineKey(const Renderer& r, const FilterInfo& filter, const RenderSettings& s) {
+static PipelineKey pipelineKey(const GpuTexture& texture, const FilterInfo& filter, const RenderSettings& s) {
   PipelineKey key = {filter.family, {}};
   key.constants[tf::kSpecFilterId] = filter.shaderId;
   key.constants[tf::kSpecEmulation] = s.emulation;
-  key.constants[tf::kSpecWrapMode] = r.wrapMode;
+  key.constants[tf::kSpecWrapMode] = texture.wrapMode;
   key.constants[tf::kSpecDerivMode] = s.derivMode;
-  key.constants[tf::kSpecRipmapSrgbBytes] = r.ripmapSrgbBytes ? 1 : 0;
+  key.constants[tf::kSpecRipmapSrgbBytes] = texture.ripmapSrgbBytes ? 1 : 0;
   return key;
 }
 
-bool filterPipeline(Renderer& r, const FilterInfo& filter, const RenderSettings& s, VkPipeline& pipeline,
+bool filterPipeline(Renderer& r, const FilterInfo& filter, const RenderSettings& s, int texture, VkPipeline& pipeline,
                     std::string& error) {
-  PipelineKey key = pipelineKey(r, filter, s);
+  PipelineKey key = pipelineKey(r.textures[size_t(texture)], filter, s);
   auto found = r.pipelines.find(key);
   if (found != r.pipelines.end()) { pipeline = found->second; return true; }
   VkShaderModule vert, frag;

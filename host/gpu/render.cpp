@@ -14,28 +14,30 @@ using tf::PushConstants;
 
 static constexpr int kMaxFrames = 32;
 
-static void uploadScene(Renderer& r, const Scene& scene, const TextureData& texture, const Ripmap& ripmap) {
+static void uploadTexture(Renderer& r, GpuTexture& gpu, const TextureData& texture, const Ripmap& ripmap) {
   const Device& device = *r.device;
   const ImageF& base = texture.levels[0];
   VkFormat format = vulkanFormat(texture.format);
   VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  createImage(r.texture, device, base.width, base.height, uint32_t(texture.levels.size()), format, usage);
-  uploadLevels(r.texture, device, texture.levels, texture.format);
+  createImage(gpu.image, device, base.width, base.height, uint32_t(texture.levels.size()), format, usage);
+  uploadLevels(gpu.image, device, texture.levels, texture.format);
   // An sRGB texture's atlas holds the same sRGB bytes in a UNORM format, decoded by the shader
   // (TF_RIPMAP_SRGB_BYTES): on lavapipe the driver's sRGB texelFetch costs more than the decode.
-  r.ripmapSrgbBytes = texture.format == TexelFormat::Srgb8;
-  VkFormat atlasFormat = r.ripmapSrgbBytes ? vulkanFormat(TexelFormat::Unorm8) : format;
-  createImage(r.ripmap, device, ripmap.atlas.width, ripmap.atlas.height, 1, atlasFormat, usage);
-  uploadLevels(r.ripmap, device, {ripmap.atlas}, texture.format);
-  r.level0Bytes = base.pixels.size() * texelBytes(texture.format);
-  r.textureBytes = mipChainTexels(texture.levels) * texelBytes(texture.format);
-  r.ripmapBytes = ripmap.atlas.pixels.size() * texelBytes(texture.format);
+  gpu.wrapMode = int(texture.wrap);
+  gpu.ripmapSrgbBytes = texture.format == TexelFormat::Srgb8;
+  VkFormat atlasFormat = gpu.ripmapSrgbBytes ? vulkanFormat(TexelFormat::Unorm8) : format;
+  createImage(gpu.ripmap, device, ripmap.atlas.width, ripmap.atlas.height, 1, atlasFormat, usage);
+  uploadLevels(gpu.ripmap, device, {ripmap.atlas}, texture.format);
+  r.level0Bytes += base.pixels.size() * texelBytes(texture.format);
+  r.textureBytes += mipChainTexels(texture.levels) * texelBytes(texture.format);
+  r.ripmapBytes += ripmap.atlas.pixels.size() * texelBytes(texture.format);
+}
 
+static void uploadTriangles(Renderer& r, const Scene& scene) {
   std::vector<Vertex> triangles;
-  for (const MeshDesc& mesh : scene.meshes) appendMeshTriangles(triangles, mesh);
-  r.vertexCount = uint32_t(triangles.size());
+  buildDrawList(scene, triangles, r.batches);
   VkDeviceSize bytes = std::max<VkDeviceSize>(triangles.size() * sizeof(Vertex), 16);
-  createBuffer(r.vertices, device, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  createBuffer(r.vertices, *r.device, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   std::memcpy(r.vertices.mapped, triangles.data(), triangles.size() * sizeof(Vertex));
 }
 
@@ -54,32 +56,48 @@ static void createTargets(Renderer& r) {
   createTimestampQueries(r.timestamps, device, 2 * kMaxFrames);
 }
 
-bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, int height, std::string& error,
-                    bool withRipmap) {
-  TextureData texture;
-  if (!buildSceneTexture(texture, scene.texture, error)) return false;
-  // Check the sizes before building anything large (the ripmap atlas is about 2w x 2h).
+// Builds one scene texture and checks its size (and its ripmap atlas's, about 2w x 2h) against the
+// device before building anything large.
+static bool buildTexture(const Device& device, const TextureDesc& desc, bool withRipmap, TextureData& texture,
+                         Ripmap& ripmap, std::string& error) {
+  if (!buildSceneTexture(texture, desc, error)) {
+    error = desc.label + ": " + error;
+    return false;
+  }
   int maxDim = int(device.properties.limits.maxImageDimension2D);
   const ImageF& base = texture.levels[0];
   Ripmap layout = withRipmap ? ripmapLayout(base.width, base.height) : Ripmap{};
   int needW = std::max(base.width, layout.atlas.width), needH = std::max(base.height, layout.atlas.height);
   if (needW > maxDim || needH > maxDim) {
-    error = scene.path + ": the texture (" + std::to_string(base.width) + "x" + std::to_string(base.height) +
+    error = desc.label + ": the texture (" + std::to_string(base.width) + "x" + std::to_string(base.height) +
             (withRipmap ? ", ripmap atlas " + std::to_string(layout.atlas.width) + "x" + std::to_string(layout.atlas.height) : "") +
             ") is larger than this device's maxImageDimension2D " + std::to_string(maxDim);
     return false;
   }
   // Without the ripmap a 1x1 stand-in keeps the descriptor set valid.
-  Ripmap ripmap = withRipmap ? buildRipmap(base) : Ripmap{makeImage(1, 1, glm::vec4(0.0f))};
+  ripmap = withRipmap ? buildRipmap(base) : Ripmap{makeImage(1, 1, glm::vec4(0.0f))};
+  return true;
+}
+
+bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, int height, std::string& error,
+                    bool withRipmap) {
+  std::vector<TextureData> textures(scene.textures.size());
+  std::vector<Ripmap> ripmaps(scene.textures.size());
+  for (size_t i = 0; i < scene.textures.size(); ++i)
+    if (!buildTexture(device, scene.textures[i], withRipmap, textures[i], ripmaps[i], error)) {
+      if (error.rfind(scene.path, 0) != 0) error = scene.path + ": " + error;
+      return false;
+    }
   r.device = &device;
   r.hasRipmap = withRipmap;
   r.width = width;
   r.height = height;
-  r.wrapMode = int(scene.texture.wrap);
   r.viewProj = cameraViewProj(scene.camera, float(width) / float(height));
+  r.textures.resize(textures.size());
   createDescriptors(r);
   createPipelineLayout(r);
-  uploadScene(r, scene, texture, ripmap);
+  for (size_t i = 0; i < textures.size(); ++i) uploadTexture(r, r.textures[i], textures[i], ripmaps[i]);
+  uploadTriangles(r, scene);
   createTargets(r);
   return true;
 }
@@ -91,8 +109,10 @@ void destroyRenderer(Renderer& r) {
   destroyPipelines(r);
   destroyDescriptors(r);
   destroyTimestampQueries(r.timestamps, *r.device);
-  destroyImage(r.texture, *r.device);
-  destroyImage(r.ripmap, *r.device);
+  for (GpuTexture& texture : r.textures) {
+    destroyImage(texture.image, *r.device);
+    destroyImage(texture.ripmap, *r.device);
+  }
   destroyImage(r.color, *r.device);
   destroyImage(r.stats, *r.device);
   destroyImage(r.depth, *r.device);
@@ -107,7 +127,6 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   pc.viewport = glm::vec2(float(r.width), float(r.height));
   pc.lodBias = s.lodBias;
   pc.maxAniso = s.maxAniso;
-  pc.ripmapBase = glm::ivec2(r.texture.width, r.texture.height); // level (0, 0) = the texture
   pc.spp = s.spp;
   pc.pixelFilter = s.pixelFilter;
   pc.affineUv = s.affineUv ? 1 : 0;
@@ -115,10 +134,29 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   return pc;
 }
 
+/// What one draw of a filter binds per batch: the pipeline and descriptor set of each texture.
+struct FilterBindings {
+  std::vector<VkPipeline> pipelines; // by texture index
+  std::vector<VkDescriptorSet> sets;
+};
+
+/// The pipelines and sets of `filter` for every texture of the scene.
+static bool filterBindings(Renderer& r, const FilterInfo& filter, const RenderSettings& s, FilterBindings& out,
+                           std::string& error) {
+  out.pipelines.resize(r.textures.size());
+  out.sets.resize(r.textures.size());
+  for (int t = 0; t < int(r.textures.size()); ++t) {
+    if (!filterPipeline(r, filter, s, t, out.pipelines[size_t(t)], error)) return false;
+    out.sets[size_t(t)] = filterDescriptorSet(r, filter, s.lodBias, t);
+  }
+  return true;
+}
+
 /// One draw of the scene into `area` of the targets (dynamic rendering), clearing the area first
-/// or loading what is there.
-static void recordDraw(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set,
-                       const PushConstants& pc, VkRect2D area, bool clear) {
+/// or loading what is there: one vkCmdDraw per batch, each with its texture's pipeline, set and
+/// ripmapBase.
+static void recordDraw(const Renderer& r, VkCommandBuffer cmd, const FilterBindings& bind, PushConstants pc,
+                       VkRect2D area, bool clear) {
   VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
   VkRenderingAttachmentInfo colors[2] = {};
   VkImageView views[2] = {r.color.view, r.stats.view};
@@ -148,19 +186,27 @@ static void recordDraw(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeli
   VkViewport viewport = {0.0f, 0.0f, float(r.width), float(r.height), 0.0f, 1.0f};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &area);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, r.pipelineLayout, kPushConstantStages, 0, sizeof(pc), &pc);
-  vkCmdDraw(cmd, r.vertexCount, 1, 0, 0);
+  VkPipeline bound = VK_NULL_HANDLE;
+  for (const DrawBatch& batch : r.batches) {
+    size_t t = size_t(batch.texture);
+    if (bind.pipelines[t] != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bind.pipelines[t]);
+      bound = bind.pipelines[t];
+    }
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &bind.sets[t], 0, nullptr);
+    pc.ripmapBase = glm::ivec2(r.textures[t].image.width, r.textures[t].image.height); // level (0, 0)
+    vkCmdPushConstants(cmd, r.pipelineLayout, kPushConstantStages, 0, sizeof(pc), &pc);
+    vkCmdDraw(cmd, batch.vertexCount, 1, batch.firstVertex, 0);
+  }
   vkCmdEndRendering(cmd);
 }
 
 /// One timed full-target frame (timestamps around the draw when the device has them).
-static void recordFrame(const Renderer& r, VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set,
-                        const PushConstants& pc, int frame) {
+static void recordFrame(const Renderer& r, VkCommandBuffer cmd, const FilterBindings& bind, const PushConstants& pc,
+                        int frame) {
   VkRect2D all = {{0, 0}, {uint32_t(r.width), uint32_t(r.height)}};
   if (r.timestamps.pool) writeTimestamp(cmd, r.timestamps, 2 * frame, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-  recordDraw(r, cmd, pipeline, set, pc, all, true);
+  recordDraw(r, cmd, bind, pc, all, true);
   if (r.timestamps.pool) writeTimestamp(cmd, r.timestamps, 2 * frame + 1, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
 }
 
@@ -235,9 +281,8 @@ static bool checkFilterSupported(const Renderer& r, const FilterInfo& filter, co
 bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& settings, RenderOutput& output,
                   std::string& error) {
   if (!checkFilterSupported(r, filter, settings, error)) return false;
-  VkPipeline pipeline;
-  if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
-  VkDescriptorSet set = filterDescriptorSet(r, filter, settings.lodBias);
+  FilterBindings bind;
+  if (!filterBindings(r, filter, settings, bind, error)) return false;
 
   int frames = std::clamp(settings.frames, 1, kMaxFrames);
   PushConstants pc = pushConstants(r, filter, settings);
@@ -251,7 +296,7 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
                     VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT,
                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
-    recordFrame(r, cmd, pipeline, set, pc, frame);
+    recordFrame(r, cmd, bind, pc, frame);
   }
   recordReadback(r, cmd);
   endOneTimeCommands(*r.device, cmd);
@@ -265,10 +310,9 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
 bool recordFilterDraw(Renderer& r, VkCommandBuffer cmd, const FilterInfo& filter, const RenderSettings& settings,
                       VkRect2D area, bool clear, std::string& error) {
   if (!checkFilterSupported(r, filter, settings, error)) return false;
-  VkPipeline pipeline;
-  if (!filterPipeline(r, filter, settings, pipeline, error)) return false;
-  VkDescriptorSet set = filterDescriptorSet(r, filter, settings.lodBias);
+  FilterBindings bind;
+  if (!filterBindings(r, filter, settings, bind, error)) return false;
 
-  recordDraw(r, cmd, pipeline, set, pushConstants(r, filter, settings), area, clear);
+  recordDraw(r, cmd, bind, pushConstants(r, filter, settings), area, clear);
   return true;
 }

@@ -11,6 +11,8 @@
 #include <array>
 #include <compare>
 #include <map>
+#include <utility>
+#include <vector>
 #include <string>
 
 struct RenderSettings {
@@ -41,10 +43,11 @@ struct PipelineKey {
   auto operator<=>(const PipelineKey&) const = default;
 };
 
-/// A sampler's state: the filter's config and the mipLodBias it was created with.
+/// A sampler's state: the filter's config, the mipLodBias and the wrap mode it was created with.
 struct SamplerKey {
   SamplerConfig config;
   float lodBias;
+  int wrapMode;
   auto operator<=>(const SamplerKey&) const = default;
 };
 
@@ -57,18 +60,25 @@ struct ReadbackLayout {
   VkDeviceSize size = 0;
 };
 
+/// One texture of the scene on the device (a [texture] table or a material's): its mip chain and
+/// its ripmap atlas.
+struct GpuTexture {
+  Image image, ripmap;
+  int wrapMode = 0;             // kWrap* (the pipeline's kSpecWrapMode and the sampler's address mode)
+  bool ripmapSrgbBytes = false; // the atlas holds sRGB bytes in a UNORM format (shader decodes)
+};
+
 struct Renderer {
   Device* device = nullptr;
   int width = 0, height = 0;
-  // Scene resources.
-  Image texture, ripmap;
+  // Scene resources: every texture (Scene::textures' order) and one triangle list, drawn as one
+  // batch per texture.
+  std::vector<GpuTexture> textures;
+  std::vector<DrawBatch> batches;
   Buffer vertices;
-  uint32_t vertexCount = 0;
   glm::mat4 viewProj = glm::mat4(1.0f);
-  int wrapMode = 0;
   bool hasRipmap = false;
-  bool ripmapSrgbBytes = false; // the atlas holds sRGB bytes in a UNORM format (shader decodes)
-  size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report
+  size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report, all textures
   // Targets and readback.
   Image color, stats, depth;
   Buffer readback;
@@ -77,18 +87,18 @@ struct Renderer {
   // Pipeline state.
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-  VkDescriptorPool descriptorPool = VK_NULL_HANDLE; // one set per filter (see filterSets)
+  VkDescriptorPool descriptorPool = VK_NULL_HANDLE; // one set per filter and texture (see filterSets)
   VkSampler ripmapSampler = VK_NULL_HANDLE;
   std::map<std::string, VkShaderModule> shaders; // by file name: "classic.frag", "scene.vert"
   std::map<PipelineKey, VkPipeline> pipelines;
   std::map<SamplerKey, VkSampler> samplers;
-  // One descriptor set per filter, so one command buffer can draw several (the viewer's split);
-  // rewritten only when the filter's sampler changes (a new --lod-bias).
+  // One descriptor set per filter and texture, so one command buffer can draw several filters
+  // (the viewer's split); rewritten only when the filter's sampler changes (a new --lod-bias).
   struct FilterSet {
     VkDescriptorSet set = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE; // the sampler it was written with
   };
-  std::map<std::string, FilterSet> filterSets;
+  std::map<std::pair<std::string, int>, FilterSet> filterSets; // by (filter name, texture index)
 };
 
 /// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
