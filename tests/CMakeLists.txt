@@ -8,6 +8,7 @@ add_executable(texfilter_unit_tests
   unit/test_reference.cpp
   unit/test_reference_ewa.cpp
   unit/test_metrics.cpp
+  unit/test_mesh_file.cpp
 )
 target_link_libraries(texfilter_unit_tests PRIVATE texfilter_core GTest::gtest_main)
 target_compile_definitions(texfilter_unit_tests PRIVATE

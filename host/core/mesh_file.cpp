@@ -52,7 +52,7 @@ bool appendMesh(MeshFilePart& part, const aiMesh& mesh, unsigned index, int uvSe
   }
   for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
     const aiFace& face = mesh.mFaces[f];
-    if (face.mNumIndices != 3) continue; // points and lines (removed by SortByPType already)
+    if (face.mNumIndices != 3) continue; // points and lines
     for (unsigned k = 0; k < 3; ++k) {
       unsigned i = face.mIndices[k];
       const aiVector3D& p = mesh.mVertices[i];
@@ -139,8 +139,8 @@ bool loadMeshFile(MeshFile& out, const std::string& path, int uvSet, const glm::
     return false;
   }
   Assimp::Importer importer;
-  // Points and lines are not surfaces: dropped, so a file of only those has no triangles.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // SortByPType splits meshes of mixed primitives; appendNode skips points and lines (not
+  // surfaces), so a file of only those has no triangles.
   unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
   const aiScene* scene = importer.ReadFile(path, flags);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -82,6 +83,10 @@ TEST(SceneParse, EveryShippedSceneLoads) {
   const std::vector<std::string> names = shippedScenes();
   ASSERT_GE(names.size(), 7u); // plane, magnify, rotated-plane, tunnel, miplevels, probe-d2, perspective
   for (const std::string& name : names) {
+    if (!haveAssimpModels() && readText(scenePath(name)).find(kAssimpModels) != std::string::npos) {
+      std::printf("%s: skipped, %s (Debian assimp-testmodels) is missing\n", name.c_str(), kAssimpModels);
+      continue;
+    }
     Scene scene;
     std::string error;
     EXPECT_TRUE(loadScene(scene, scenePath(name), error)) << name << ": " << error;

@@ -16,3 +16,8 @@ inline std::filesystem::path testTempDir(const std::string& name) {
   std::filesystem::create_directories(dir);
   return dir;
 }
+
+// Debian's assimp-testmodels (tools/setup.sh installs it): the model files the file-mesh tests and
+// scenes read. Tests that need them skip, saying so, when the folder is missing.
+inline const char* kAssimpModels = "/usr/share/assimp/models";
+inline bool haveAssimpModels() { return std::filesystem::is_directory(kAssimpModels); }
