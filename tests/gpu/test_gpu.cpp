@@ -81,10 +81,23 @@ Scene loadOrDie(const std::string& path) {
   return scene;
 }
 
+// Debian's assimp-testmodels, which the file-mesh scenes read (tools/setup.sh installs it).
+const char* kAssimpModels = "/usr/share/assimp/models";
+
+// scenes/*.toml, sorted; without assimp-testmodels the scenes that name its folder are left out,
+// saying so.
 std::vector<std::string> shippedScenes() {
   std::vector<std::string> scenes;
-  for (const auto& entry : fs::directory_iterator(sourcePath("scenes")))
-    if (entry.path().extension() == ".toml") scenes.push_back(entry.path().string());
+  for (const auto& entry : fs::directory_iterator(sourcePath("scenes"))) {
+    if (entry.path().extension() != ".toml") continue;
+    std::ifstream file(entry.path());
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    if (!fs::is_directory(kAssimpModels) && text.find(kAssimpModels) != std::string::npos) {
+      std::printf("%s: skipped, %s (Debian assimp-testmodels) is missing\n", entry.path().c_str(), kAssimpModels);
+      continue;
+    }
+    scenes.push_back(entry.path().string());
+  }
   std::sort(scenes.begin(), scenes.end());
   EXPECT_FALSE(scenes.empty()) << "no scenes/*.toml";
   return scenes;

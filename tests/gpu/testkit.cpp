@@ -99,7 +99,8 @@ void bilinearRange(const ImageF& level, glm::dvec2 uv, double err, WrapMode wrap
 
 std::vector<PixelGeometry> scenePixelGeometry(const Scene& scene, int width, int height) {
   std::vector<Vertex> vertices;
-  for (const MeshDesc& mesh : scene.meshes) appendMeshTriangles(vertices, mesh);
+  std::vector<DrawBatch> batches; // every texture's triangles alike: the geometry is what counts here
+  buildDrawList(scene, vertices, batches);
   std::vector<Triangle> triangles(vertices.size() / 3);
   for (size_t i = 0; i < triangles.size(); ++i)
     for (int k = 0; k < 3; ++k) {
