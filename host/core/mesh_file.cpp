@@ -31,13 +31,14 @@ glm::mat4 toGlm(const aiMatrix4x4& a) {
   return glm::mat4(a.a1, a.b1, a.c1, a.d1, a.a2, a.b2, a.c2, a.d2, a.a3, a.b3, a.c3, a.d3, a.a4, a.b4, a.c4, a.d4);
 }
 
+// "mesh 3 \"Cube\"": the position in the file (from 1) and the name, if any.
 std::string meshLabel(const aiMesh& mesh, unsigned index) {
-  std::string name = mesh.mName.length ? std::string("\"") + mesh.mName.C_Str() + "\" " : "";
-  return "mesh " + name + "(#" + std::to_string(index + 1) + ")";
+  std::string name = mesh.mName.length ? std::string(" \"") + mesh.mName.C_Str() + "\"" : "";
+  return "mesh " + std::to_string(index + 1) + name;
 }
 
 std::string materialLabel(const std::string& name, int index) {
-  return "material " + (name.empty() ? std::string() : "\"" + name + "\" ") + "(#" + std::to_string(index + 1) + ")";
+  return "material " + std::to_string(index + 1) + (name.empty() ? std::string() : " \"" + name + "\"");
 }
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }

@@ -50,7 +50,7 @@ struct MeshTransform {
 
 /// The triangles of a file mesh drawn with one texture (one per material of the file).
 struct MeshPart {
-  std::string name;               // "mesh \"Cube\" (#1)", for messages
+  std::string name;               // "mesh 1 \"Cube\"", for messages
   std::vector<Vertex> triangles;  // 3 vertices per triangle, in world space, uv * repeat
   int texture = 0;                // index into Scene::textures
 };

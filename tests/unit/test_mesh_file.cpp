@@ -148,7 +148,7 @@ TEST(MeshFile, MaterialTextureProblemsNameTheMaterial) {
                                     "usemtl Wood\nf 1/1 2/2 3/3\n";
   std::ofstream(dir / "tri.mtl") << "newmtl Wood\nKd 1 1 1\nmap_Kd textures\\missing.png\n";
   std::string scene = (dir / "s.toml").string();
-  expectError(fileMeshScene("tri.obj"), scene + ":7: ", "material \"Wood\" (#", scene);
+  expectError(fileMeshScene("tri.obj"), scene + ":7: ", " \"Wood\": base-colour texture", scene);
   expectError(fileMeshScene("tri.obj"), scene + ":7: ", "\"textures\\missing.png\" not found", scene);
   std::ofstream(dir / "tri.mtl") << "newmtl Wood\nKd 1 1 1\n";
   expectError(fileMeshScene("tri.obj"), scene + ":7: ", "without a base-colour texture", scene);
