@@ -4,11 +4,13 @@ include(GoogleTest)
 # Unit tests: no Vulkan device needed (label "unit").
 add_executable(texfilter_unit_tests
   unit/test_scene.cpp
+  unit/test_camera_path.cpp
   unit/test_textures.cpp
   unit/test_reference.cpp
   unit/test_reference_ewa.cpp
   unit/test_metrics.cpp
   unit/test_mesh_file.cpp
+  unit/test_flicker.cpp
 )
 target_link_libraries(texfilter_unit_tests PRIVATE texfilter_core GTest::gtest_main)
 target_compile_definitions(texfilter_unit_tests PRIVATE

@@ -13,6 +13,7 @@ PACKAGES=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev
   python3
+  python3-matplotlib
   libassimp-dev assimp-testmodels
 )
 

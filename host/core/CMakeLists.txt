@@ -4,6 +4,7 @@ add_library(texfilter_core STATIC
   scene.cpp
   scene_file_mesh.cpp
   mesh_file.cpp
+  camera_path.cpp
   toml_read.cpp
   geometry.cpp
   textures.cpp
