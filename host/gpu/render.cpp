@@ -5,6 +5,8 @@
 
 #include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
+#include "core/accumulate.h"
+#include "core/blue_noise.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +33,14 @@ static void uploadTexture(Renderer& r, GpuTexture& gpu, const TextureData& textu
   r.level0Bytes += base.pixels.size() * texelBytes(texture.format);
   r.textureBytes += mipChainTexels(texture.levels) * texelBytes(texture.format);
   r.ripmapBytes += ripmap.atlas.pixels.size() * texelBytes(texture.format);
+}
+
+// The blue-noise tile of the stochastic filters, one for the whole scene.
+static void uploadNoise(Renderer& r) {
+  VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  const ImageF& noise = blueNoiseTile();
+  createImage(r.noise, *r.device, noise.width, noise.height, 1, vulkanFormat(TexelFormat::Float32), usage);
+  uploadLevels(r.noise, *r.device, {noise}, TexelFormat::Float32);
 }
 
 static void uploadTriangles(Renderer& r, const Scene& scene) {
@@ -97,6 +107,7 @@ bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, 
   createDescriptors(r);
   createPipelineLayout(r);
   for (size_t i = 0; i < textures.size(); ++i) uploadTexture(r, r.textures[i], textures[i], ripmaps[i]);
+  uploadNoise(r);
   uploadTriangles(r, scene);
   createTargets(r);
   return true;
@@ -113,6 +124,7 @@ void destroyRenderer(Renderer& r) {
     destroyImage(texture.image, *r.device);
     destroyImage(texture.ripmap, *r.device);
   }
+  destroyImage(r.noise, *r.device);
   destroyImage(r.color, *r.device);
   destroyImage(r.stats, *r.device);
   destroyImage(r.depth, *r.device);
@@ -131,6 +143,7 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   pc.pixelFilter = s.pixelFilter;
   pc.affineUv = s.affineUv ? 1 : 0;
   pc.costFilter = s.costOf >= 0 ? s.costOf : filter.costOf;
+  pc.frame = s.frame;
   return pc;
 }
 
@@ -303,6 +316,19 @@ bool renderFilter(Renderer& r, const FilterInfo& filter, const RenderSettings& s
 
   copyReadback(r, output);
   output.gpuMs = (settings.time && r.timestamps.pool) ? medianFrameMs(*r.device, r.timestamps, frames) : -1.0;
+  return true;
+}
+
+bool renderAccumulated(Renderer& r, const FilterInfo& filter, const RenderSettings& settings, int frames,
+                       double emaAlpha, RenderOutput& output, std::string& error) {
+  Accumulator accumulator = makeAccumulator(r.width, r.height, emaAlpha);
+  RenderSettings s = settings;
+  for (int i = 0; i < frames; ++i) {
+    s.frame = settings.frame + i;
+    if (!renderFilter(r, filter, s, output, error)) return false;
+    addFrame(accumulator, output.color);
+  }
+  output.color = accumulatedImage(accumulator);
   return true;
 }
 
