@@ -3,6 +3,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -78,10 +79,18 @@ void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh) {
   }
 }
 
+std::vector<TextureDesc> sceneTextures(const Scene& scene) {
+  if (!scene.textures.empty()) return scene.textures;
+  TextureDesc only = scene.texture;
+  if (only.label.empty()) only.label = "[texture]";
+  return {only};
+}
+
 void buildDrawList(const Scene& scene, std::vector<Vertex>& triangles, std::vector<DrawBatch>& batches) {
   triangles.clear();
   batches.clear();
-  for (int t = 0; t < int(scene.textures.size()); ++t) {
+  int textures = int(std::max<size_t>(scene.textures.size(), 1)); // sceneTextures(scene).size()
+  for (int t = 0; t < textures; ++t) {
     DrawBatch batch = {uint32_t(triangles.size()), 0, t};
     for (const MeshDesc& mesh : scene.meshes) {
       if (mesh.kind != MeshKind::File && mesh.texture == t) appendMeshTriangles(triangles, mesh);

@@ -137,6 +137,9 @@ bool parseScene(Scene& scene, const std::string& text, const std::string& source
 /// the harness draws without culling) to a flat triangle list: 3 vertices per triangle.
 void appendMeshTriangles(std::vector<Vertex>& triangles, const MeshDesc& mesh);
 
+/// Scene::textures, or {Scene::texture} for a scene built in code that set only `texture`.
+std::vector<TextureDesc> sceneTextures(const Scene& scene);
+
 /// A run of the flat triangle list drawn with one texture.
 struct DrawBatch {
   uint32_t firstVertex = 0;

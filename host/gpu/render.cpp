@@ -91,10 +91,11 @@ static bool buildTexture(const Device& device, const TextureDesc& desc, bool wit
 
 bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, int height, std::string& error,
                     bool withRipmap) {
-  std::vector<TextureData> textures(scene.textures.size());
-  std::vector<Ripmap> ripmaps(scene.textures.size());
-  for (size_t i = 0; i < scene.textures.size(); ++i)
-    if (!buildTexture(device, scene.textures[i], withRipmap, textures[i], ripmaps[i], error)) {
+  std::vector<TextureDesc> descs = sceneTextures(scene);
+  std::vector<TextureData> textures(descs.size());
+  std::vector<Ripmap> ripmaps(descs.size());
+  for (size_t i = 0; i < descs.size(); ++i)
+    if (!buildTexture(device, descs[i], withRipmap, textures[i], ripmaps[i], error)) {
       if (error.rfind(scene.path, 0) != 0) error = scene.path + ": " + error;
       return false;
     }

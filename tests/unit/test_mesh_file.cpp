@@ -194,3 +194,20 @@ TEST(SceneTextures, NamedTablesAndMeshReferences) {
   expectError("texture = 3\n" + std::string(kCamera) + "[[mesh]]\nkind = \"plane\"\n", "s.toml:1: ", "expected a [texture] table");
   expectError(text + "[[mesh]]\nkind = \"plane\"\ntexture = \"c\"\n", "s.toml:18: ", "texture = \"c\": no texture of that name (the scene has \"a\", \"b\")");
 }
+
+// Scenes built in code (the tests' probes) set only Scene::texture: it is the one texture.
+TEST(SceneTextures, CodeBuiltSceneUsesItsOneTexture) {
+  Scene scene;
+  scene.texture.kind = TextureKind::Zoneplate;
+  MeshDesc quad;
+  quad.kind = MeshKind::Quad;
+  scene.meshes.push_back(quad);
+  std::vector<TextureDesc> textures = sceneTextures(scene);
+  ASSERT_EQ(textures.size(), 1u);
+  EXPECT_EQ(textures[0].kind, TextureKind::Zoneplate);
+  std::vector<Vertex> triangles;
+  std::vector<DrawBatch> batches;
+  buildDrawList(scene, triangles, batches);
+  ASSERT_EQ(batches.size(), 1u);
+  EXPECT_EQ(batches[0].vertexCount, 6u);
+}
