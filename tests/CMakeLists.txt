@@ -12,6 +12,7 @@ add_executable(texfilter_unit_tests
   unit/test_metrics.cpp
   unit/test_report_page.cpp
   unit/test_files.cpp
+  unit/test_mesh_file.cpp
   unit/test_flicker.cpp
   unit/test_stochastic.cpp
 )

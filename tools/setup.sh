@@ -15,6 +15,7 @@ PACKAGES=(
   python3
   python3-matplotlib
   chromium
+  libassimp-dev assimp-testmodels
 )
 
 missing=()

@@ -14,6 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -41,10 +44,23 @@ inline Scene loadOrDie(const std::string& path) {
   return scene;
 }
 
+// Debian's assimp-testmodels, which the file-mesh scenes read (tools/setup.sh installs it).
+inline const char* kAssimpModelsDir = "/usr/share/assimp/models";
+
+// scenes/*.toml, sorted; without assimp-testmodels the scenes that name its folder are left out,
+// saying so.
 inline std::vector<std::string> shippedScenes() {
   std::vector<std::string> scenes;
-  for (const auto& entry : std::filesystem::directory_iterator(sourcePath("scenes")))
-    if (entry.path().extension() == ".toml") scenes.push_back(entry.path().string());
+  for (const auto& entry : std::filesystem::directory_iterator(sourcePath("scenes"))) {
+    if (entry.path().extension() != ".toml") continue;
+    std::ifstream file(entry.path());
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    if (!std::filesystem::is_directory(kAssimpModelsDir) && text.find(kAssimpModelsDir) != std::string::npos) {
+      std::printf("%s: skipped, %s (Debian assimp-testmodels) is missing\n", entry.path().c_str(), kAssimpModelsDir);
+      continue;
+    }
+    scenes.push_back(entry.path().string());
+  }
   std::sort(scenes.begin(), scenes.end());
   EXPECT_FALSE(scenes.empty()) << "no scenes/*.toml";
   return scenes;

@@ -137,7 +137,8 @@ SceneRays buildSceneRays(const Scene& scene, int width, int height) {
   r.width = width;
   r.height = height;
   std::vector<Vertex> vertices;
-  for (const MeshDesc& mesh : scene.meshes) appendMeshTriangles(vertices, mesh);
+  std::vector<DrawBatch> batches; // every texture's triangles alike: the geometry is what counts here
+  buildDrawList(scene, vertices, batches);
   r.triangles.resize(vertices.size() / 3);
   double scale = 1.0;
   for (size_t i = 0; i < r.triangles.size(); ++i) {

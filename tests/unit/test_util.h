@@ -39,3 +39,7 @@ inline std::string pngClaimingSize(uint32_t width, uint32_t height) {
   const std::string idat("\x78\x9c\x63\x60\x60\x60\x00\x00\x00\x04\x00\x01", 12);             // zlib of 4 zero bytes
   return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", idat) + chunk("IEND", "");
 }
+// Debian's assimp-testmodels (tools/setup.sh installs it): the model files the file-mesh tests and
+// scenes read. Tests that need them skip, saying so, when the folder is missing.
+inline const char* kAssimpModels = "/usr/share/assimp/models";
+inline bool haveAssimpModels() { return std::filesystem::is_directory(kAssimpModels); }
