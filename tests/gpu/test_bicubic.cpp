@@ -134,6 +134,7 @@ TEST_F(Gpu, BicubicRampAndConstant) {
   scene.texture.kind = TextureKind::File;
   scene.texture.path = path;
   scene.texture.srgb = false;
+  scene.textures = {scene.texture}; // a loaded scene draws from its texture list (core/scene.h)
   Render r(scene, w, h);
   for (const char* filter : {"bicubic-exact", "bicubic-bspline", "bicubic-catmull-rom", "bicubic-catmull-rom-exact", "smart-bicubic",
                              "hw-bilinear"}) {
