@@ -72,7 +72,7 @@ static const std::vector<FilterInfo> kFilters = {
     {.name = "stf-ewa", .description = "stochastic EWA: a level with its blend weight, a point of the EWA Gaussian, the nearest texel there; one texel per pixel",
      .family = FilterFamily::Stochastic, .shaderId = kFilterStfEwa, .twin = "ewa", .manual = true},
     {.name = "stf-bicubic", .description = "stochastic B-spline bicubic on level 0 (magnification): one of 4 x 4 texels with its B-spline weight",
-     .family = FilterFamily::Stochastic, .shaderId = kFilterStfBicubic, .twin = "", .manual = true},
+     .family = FilterFamily::Stochastic, .shaderId = kFilterStfBicubic, .twin = "bicubic-exact", .manual = true},
     {.name = "supersample", .description = "ground truth: N x N stratified bilinear samples of level 0 per pixel",
      .family = FilterFamily::Supersample, .shaderId = kFilterSupersample, .sampler = kBilinearLevel0},
     {.name = "debug-lod", .description = "heat map of the LOD D = log2 L",

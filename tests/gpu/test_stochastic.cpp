@@ -272,7 +272,7 @@ TEST_F(Stf, StillCameraFlicker) {
 // The uniform cubic B-spline of a level at texel-space st (centres at integers, repeat wrap), on
 // the CPU in double precision: per axis the weights ((1-t)^3, 3t^3 - 6t^2 + 4, -3t^3 + 3t^2 + 3t +
 // 1, t^3) / 6 of texels floor(st) - 1 .. floor(st) + 2, clamped to the edge (magnify's wrap).
-// stf-bicubic's deterministic twin until a GPU one is in the table.
+// The CPU peer of bicubic-exact, stf-bicubic's twin: the check below holds on any driver.
 glm::dvec3 bsplineClampedAt(const ImageF& level, glm::dvec2 st) {
   glm::dvec2 base = glm::floor(st), t = st - base;
   auto weights = [](double x) {
