@@ -203,7 +203,8 @@ TEST_F(Stf, MeanOfFramesIsTheTwin) {
 // 1 / sqrt(N) (64 frames: 1/4 of 4 frames', within 20 %); R2's and blue's (a low-discrepancy
 // sequence over frames of the one number stf.glsl draws) about as 1 / N: from 16 to 64 frames by
 // more than 1 / sqrt(N)'s factor 2 (below 0.4), and at 64 frames at least 6 dB (RMSE / 2) below
-// white's.
+// white's. Blue steps by van der Corput, exactly stratified at 64 frames where R1's steps leave
+// gaps up to ~1.6 / 64: at 64 frames its error is below r2's by more than 15 %.
 TEST_F(Stf, ErrorFallsWithFrames) {
   ASSERT_NO_FATAL_FAILURE(open("scenes/plane.toml", 96, 54));
   ImageF twin = run("trilinear").color;
@@ -227,6 +228,7 @@ TEST_F(Stf, ErrorFallsWithFrames) {
     EXPECT_LT(e[3] / e[2], 0.4) << "noise " << noise;
     EXPECT_LT(e[3], white[3] / 2.0) << "noise " << noise;
   }
+  EXPECT_LT(errors[tf::kNoiseBlue][3], 0.85 * errors[tf::kNoiseR2][3]);
 }
 
 // render's accumulation (gpu/render.h renderAccumulated): the mean of frames F..F+N-1 is the

@@ -5,13 +5,15 @@
 // Up to four numbers in [0, 1) per pixel and frame for texfilter/stf.glsl. white: a hash,
 // independent everywhere (an average over N frames errs as 1 / sqrt(N)). r2: Roberts' R_d
 // sequence over frames from a hashed offset per pixel (R1, the golden ratio sequence, for one
-// number; about 1 / N). blue: the same sequence from a blue-noise tile's value per pixel, so every
-// frame is blue noise in space (the tile is the caller's: one dimension per RGBA channel).
+// number; about 1 / N). blue: a blue-noise tile's value per pixel, offset over frames by the van
+// der Corput sequence for one number (stratified at every power-of-two frame count) and by R_d for
+// more, so every frame is blue noise in space (the tile is the caller's: one number per channel).
 //
 // use: vec4 tf_noise_unit(uvec4 bits)                                // top 24 bits / 2^24
 // use: vec4 tf_noise_sequence(uvec4 start, uint frame, int dims)     // R_dims from start
 // use: vec4 tf_noise_white(uvec2 pixel, uint frame)
 // use: vec4 tf_noise_r2(uvec2 pixel, uint frame, int dims)           // dims: 1..4
+// use: uint tf_noise_radical_inverse(uint i)                        // van der Corput, 0.32
 // use: vec4 tf_noise_blue(sampler2D tile, uvec2 pixel, uint frame, int dims)
 // use: vec4 tf_noise(int kind, sampler2D tile, uvec2 pixel, uint frame, int dims) // TF_NOISE_*
 //
@@ -21,12 +23,14 @@
 // formula: pcg3d (tf_pcg3d, uvec3 -> uvec3): v = v * 1664525 + 1013904223; v.x += v.y v.z; v.y += v.z v.x; v.z += v.x v.y;
 //   v ^= v >> 16; the three additions again (mod 2^32). R_d: phi_d the positive root of
 //   x^(d+1) = x + 1, alpha_i = phi_d^-i, x_n = fract(s + n alpha) in 0.32 fixed point (exact for
-//   every n); numbers in [0, 1) are the top 24 bits times 2^-24.
+//   every n); van der Corput: i's 32 bits reversed (0.32 fixed point); numbers in [0, 1) are the
+//   top 24 bits times 2^-24.
 //
 // requires: GLSL 130, GLSL ES 300 (uint arithmetic)
 //
 // cite: M. Jarzynski, M. Olano, "Hash Functions for GPU Rendering" (JCGT 9(3), 2020); M. Roberts,
-//   "The Unreasonable Effectiveness of Quasirandom Sequences" (2018); R. Ulichney, "The
+//   "The Unreasonable Effectiveness of Quasirandom Sequences" (2018); J. G. van der Corput,
+//   "Verteilungsfunktionen" (Proc. Akad. Amsterdam 38, 1935); R. Ulichney, "The
 //   void-and-cluster method for dither array generation" (SPIE 1913, 1993). More: docs/stochastic.md.
 #ifndef TF_NOISE_GLSL
 #define TF_NOISE_GLSL
@@ -81,12 +85,25 @@ vec4 tf_noise_r2(uvec2 pixel, uint frame, int dims) {
   return tf_noise_sequence(uvec4(a, b.x), frame, dims);
 }
 
-/// R_dims over frames from the tile's value at the pixel: blue in space, R_dims in time.
+/// The base-2 radical inverse of i (van der Corput) in 0.32 fixed point: i's bits reversed
+/// (bitfieldReverse, spelled out for GLSL 130).
+uint tf_noise_radical_inverse(uint i) {
+  i = (i << 16u) | (i >> 16u);
+  i = ((i & 0x00ff00ffu) << 8u) | ((i & 0xff00ff00u) >> 8u);
+  i = ((i & 0x0f0f0f0fu) << 4u) | ((i & 0xf0f0f0f0u) >> 4u);
+  i = ((i & 0x33333333u) << 2u) | ((i & 0xccccccccu) >> 2u);
+  return ((i & 0x55555555u) << 1u) | ((i & 0xaaaaaaaau) >> 1u);
+}
+
+/// From the tile's value at the pixel (blue in space), over frames: for one number the van der
+/// Corput sequence (stratified at every power-of-two count: frames 0..2^k-1 put one number in each
+/// 1/2^k of [0, 1)), for two to four R_dims; each offset by the tile's value (mod 1).
 vec4 tf_noise_blue(sampler2D tile, uvec2 pixel, uint frame, int dims) {
   uvec2 size = uvec2(textureSize(tile, 0));
   vec4 b = texelFetch(tile, ivec2(pixel % size), 0);
   uvec4 start = uvec4(clamp(b, 0.0, 1.0) * 16777215.0) << 8u; // 24 bits, as tf_noise_unit keeps
-  return tf_noise_sequence(start, frame, dims);
+  if (dims > 1) return tf_noise_sequence(start, frame, dims);
+  return vec4(tf_noise_unit(uvec4(start.x + tf_noise_radical_inverse(frame))).x, 0.0, 0.0, 0.0);
 }
 
 /// The numbers of noise kind TF_NOISE_WHITE, TF_NOISE_R2 or TF_NOISE_BLUE (tile unused but by blue).
