@@ -17,7 +17,8 @@ python3 tools/results-table.py "$work/plane/report.json" --replace README.md
 # Its report page (docs/report.md) in headless Chromium: hw-trilinear split against the truth at 2x.
 python3 tools/headless.py screenshot "$work/plane/index.html#hw-trilinear" docs/plane-report.png --size 1400x740 --keys "s + +"
 # The README's picture: the same comparison for the filters that tell the story (a small file).
-$tf compare --scene scenes/plane.toml --out "$work/plane-key" --filters hw-nearest,hw-trilinear,hw-aniso16,trilinear,ripmap,ewa,ewa-approx --quiet
+key=hw-nearest,hw-trilinear,hw-aniso16,trilinear,ripmap,ewa,ewa-approx
+$tf compare --scene scenes/plane.toml --out "$work/plane-key" --filters $key --quiet
 oiiotool "$work/plane-key/sheet.png" --fit 900x0 -o docs/plane-sheet.png
 
 # D toward the horizon, and the anisotropy ratio.
@@ -44,6 +45,13 @@ oiiotool "$work/magnify/hw-bilinear.png" "${crop[@]}" "$work/magnify/bicubic-bsp
   "$work/magnify/bicubic-catmull-rom.png" "${crop[@]}" --mosaic 3x1 -o docs/magnify-bicubic.png
 python3 tools/results-table.py "$work/magnify/report.json" > "$work/magnify/table.md"
 python3 tools/mdblock.py README.md magnify < "$work/magnify/table.md"
+
+# Real assets (Debian assimp-testmodels): the glTF box's own texture under the key filters, and the
+# photographic ground's ranking against plane's (docs/scenes.md, "Real assets").
+$tf compare --scene scenes/box-gltf.toml --out "$work/box-gltf" --filters $key --width 640 --height 360 --quiet
+oiiotool "$work/box-gltf/sheet.png" --fit 900x0 -o docs/box-gltf-sheet.png
+$tf compare --scene scenes/ground-photo.toml --out "$work/ground-photo" --filters $key --width 640 --height 360 --quiet
+python3 tools/results-table.py "$work/ground-photo/report.json" | python3 tools/mdblock.py docs/scenes.md ground-photo
 
 # Motion (docs/sequence.md): plane-dolly's 32 frames, the strip (README), the flicker bars and the
 # results tables of plane-dolly and tunnel-fly.
