@@ -6,6 +6,7 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <unistd.h>
 
@@ -103,10 +104,10 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
 }
 
 bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& path, int maxSide, const char* what,
-                     bool straightAlpha, std::string& error) {
+                     std::string& error) {
   if (!checkInputFile(path, what, error)) return false;
   OIIO::ImageSpec config;
-  if (straightAlpha) config.attribute("oiio:UnassociatedAlpha", 1);
+  config.attribute("oiio:UnassociatedAlpha", 1);
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
   if (!in) {
     error = path + ": cannot open " + what + ": " + OIIO::geterror();
@@ -123,6 +124,8 @@ bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& 
   }
   format.integer = !spec.format.is_floating_point();
   format.eightBit = spec.format.basetype == OIIO::TypeDesc::UINT8;
+  format.straightAlpha = spec.get_int_attribute("oiio:UnassociatedAlpha") != 0;
+  format.linear = OIIO::Strutil::istarts_with(spec.get_string_attribute("oiio:ColorSpace"), "lin");
   // Not value-initialised: a file whose data ends early fails in read_image before the pages are touched.
   std::unique_ptr<float[]> data(new float[size_t(w) * size_t(h) * size_t(nc)]);
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.get())) {
@@ -143,7 +146,7 @@ bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& 
 
 bool readImage(ImageF& image, const std::string& path, std::string& error) {
   ImageFileFormat format;
-  if (!readImagePixels(image, format, path, kMaxOutputSize, "image file", true, error)) return false;
+  if (!readImagePixels(image, format, path, kMaxOutputSize, "image file", error)) return false;
   if (format.integer) // sRGB-encoded colour; alpha is linear
     for (glm::vec4& p : image.pixels) p = glm::vec4(srgbToLinear(p.r), srgbToLinear(p.g), srgbToLinear(p.b), p.a);
   return true;

@@ -25,6 +25,8 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
 struct ImageFileFormat {
   bool integer = false; // integer samples (8- or 16-bit PNG...): sRGB-encoded where colour
   bool eightBit = false;
+  bool straightAlpha = false; // alpha stored (and returned) unassociated: PNG, TGA...; not EXR
+  bool linear = false;  // the metadata says linear (oiio:ColorSpace "Linear": e.g. a PNG with gAMA 1.0)
 };
 
 /// Reads the first four channels of an image file as float RGBA, as stored (no colour decode):
@@ -32,10 +34,10 @@ struct ImageFileFormat {
 /// must be a regular file (checkInputFile: a FIFO or device is refused unopened) and the header
 /// (OpenImageIO's ImageSpec) must describe a 2D image of 1..maxSide pixels a side: a file that
 /// claims 100000 x 100000 is refused from its header. `what` names the file in errors
-/// ("texture file"). straightAlpha keeps a PNG's alpha unassociated (OpenImageIO premultiplies
-/// on read by default).
+/// ("texture file"). Alpha comes as stored: a PNG's unassociated (OpenImageIO would premultiply
+/// it on read by default; format.straightAlpha says which), an EXR's premultiplied.
 bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& path, int maxSide, const char* what,
-                     bool straightAlpha, std::string& error);
+                     std::string& error);
 
 /// Reads an image file back as linear-float RGBA (mainly for tests): 8-bit and 16-bit integer
 /// files (PNG) are decoded from sRGB to linear (alpha kept linear), float files (EXR) are taken

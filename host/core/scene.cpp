@@ -148,8 +148,11 @@ bool parseTexture(ParseContext& ctx, const toml::table& t, const std::string& ta
       return fail(ctx, lineOf(*n, tableLine), keyValue(table + " squares", *n) + ": must be <= size (" +
                                                   std::to_string(tex.size) + ")");
   }
-  if (auto n = t.get("srgb"); n && !readBool(ctx, *n, table + " srgb", tex.srgb))
-    return false;
+  if (auto n = t.get("srgb")) {
+    if (!readBool(ctx, *n, table + " srgb", tex.srgb))
+      return false;
+    tex.srgbFromFile = false;
+  }
   if (auto n = t.get("wrap")) {
     int wrap = 0;
     if (!readEnum(ctx, *n, table + " wrap", {"repeat", "clamp", "mirror"}, wrap))

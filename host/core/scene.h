@@ -42,7 +42,8 @@ struct TextureDesc {
   int size = 512;        // procedural kinds: width = height = size
   int squares = 16;      // checker: squares per side
   std::string path;      // file: absolute, resolved against the scene file's folder
-  bool srgb = true;      // 8-bit data is sRGB-encoded (file: 8-bit sources only; float files are linear)
+  bool srgb = true;      // integer data is sRGB-encoded (float files are always linear)
+  bool srgbFromFile = true; // file: srgb from the file's colour-space metadata (the scene's `srgb` overrides)
   WrapMode wrap = WrapMode::Repeat;
 };
 

@@ -48,6 +48,7 @@ int materialTexture(Scene& scene, const std::string& path, WrapMode wrap, const 
   tex.kind = TextureKind::File;
   tex.path = path;
   tex.srgb = true; // base colour is sRGB-encoded (glTF 2.0 spec, "Metallic-Roughness Material")
+  tex.srgbFromFile = false;
   tex.wrap = wrap;
   scene.textures.push_back(tex);
   return int(scene.textures.size()) - 1;

@@ -163,13 +163,25 @@ ImageF makeProceduralBase(const TextureDesc& desc) {
   return image;
 }
 
-bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, std::string& error) {
+bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, bool srgbFromFile,
+                   std::string& error) {
   ImageFileFormat file;
-  if (!readImagePixels(image, file, path, kMaxTextureSize, "texture file", false, error)) return false;
+  if (!readImagePixels(image, file, path, kMaxTextureSize, "texture file", error)) return false;
+  if (srgbFromFile) srgb = !file.linear;
   // Integer data with srgb set is sRGB-encoded; float data is linear.
   format = file.eightBit ? (srgb ? TexelFormat::Srgb8 : TexelFormat::Unorm8) : TexelFormat::Float32;
-  if (srgb && file.integer) // alpha is never sRGB-encoded
-    for (glm::vec4& t : image.pixels) t = glm::vec4(srgbToLinear(t.r), srgbToLinear(t.g), srgbToLinear(t.b), t.a);
+  // Straight alpha is read as stored, decoded, then premultiplied in linear space: filtering then
+  // averages colour weighted by coverage (alpha is never sRGB-encoded); EXR's is premultiplied
+  // already. Premultiplied 8-bit colour is off the 8-bit grid, so a file with alpha < 1 is
+  // uploaded as float: the GPU and the CPU references see the same texels.
+  bool translucent = false;
+  for (glm::vec4& t : image.pixels) {
+    glm::vec3 c(t);
+    if (srgb && file.integer) c = glm::vec3(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b));
+    t = glm::vec4(file.straightAlpha ? c * t.a : c, t.a);
+    translucent = translucent || t.a < 1.0f;
+  }
+  if (translucent) format = TexelFormat::Float32;
   return true;
 }
 
@@ -199,7 +211,7 @@ bool buildSceneTexture(TextureData& texture, const TextureDesc& desc, std::strin
   texture.wrap = desc.wrap;
   if (desc.kind == TextureKind::File) {
     ImageF base;
-    if (!loadImageFile(base, texture.format, desc.path, desc.srgb, error))
+    if (!loadImageFile(base, texture.format, desc.path, desc.srgb, desc.srgbFromFile, error))
       return false;
     texture.levels = buildMipChain(base);
     return true;

@@ -55,11 +55,14 @@ ImageF makeProceduralBase(const TextureDesc& desc);
 /// The solid colour of mip level `level` in the miplevels texture (linear RGB, alpha 1).
 glm::vec4 miplevelColor(int level);
 
-/// Loads an image file with OpenImageIO (PNG, JPEG, EXR, TIFF...). 8-bit sources with srgb set are
-/// decoded from sRGB; float sources are taken as linear. The file is checked before it is opened
+/// Loads an image file with OpenImageIO (PNG, JPEG, EXR, TIFF...). Integer sources (8- or 16-bit)
+/// are decoded from sRGB when srgb is set, or with srgbFromFile when the file's metadata does not
+/// say linear (OpenImageIO's oiio:ColorSpace: "Linear" for a PNG with gAMA 1.0, "sRGB" for most
+/// 8-bit files); float sources are always linear. The file is checked before it is opened
 /// and its header before anything is allocated (readImagePixels, core/image_io.h): at most
 /// kMaxTextureSize a side. Returns false with a message naming the path on error.
-bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, std::string& error);
+bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, bool srgbFromFile,
+                   std::string& error);
 
 /// Number of mip levels of a w x h texture down to 1x1: floor(log2(max(w, h))) + 1.
 int mipLevelCount(int width, int height);

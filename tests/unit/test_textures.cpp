@@ -177,7 +177,7 @@ TEST(TextureFile, LoadsPngWrittenWithOiio) {
   ImageF image;
   TexelFormat format = TexelFormat::Float32;
   std::string error;
-  ASSERT_TRUE(loadImageFile(image, format, path.string(), true, error)) << error;
+  ASSERT_TRUE(loadImageFile(image, format, path.string(), true, false, error)) << error;
   EXPECT_EQ(format, TexelFormat::Srgb8);
   ASSERT_EQ(image.width, 2);
   ASSERT_EQ(image.height, 2);
@@ -185,7 +185,7 @@ TEST(TextureFile, LoadsPngWrittenWithOiio) {
   EXPECT_EQ(image.at(1, 0).r, image.at(1, 0).b);                     // grey -> rgb
   EXPECT_EQ(image.at(0, 1), glm::vec4(1.0f));                        // missing alpha -> 1
 
-  ASSERT_TRUE(loadImageFile(image, format, path.string(), false, error)) << error;
+  ASSERT_TRUE(loadImageFile(image, format, path.string(), false, false, error)) << error;
   EXPECT_EQ(format, TexelFormat::Unorm8);
   EXPECT_FLOAT_EQ(image.at(1, 0).r, 128.0f / 255.0f);
 
@@ -213,7 +213,7 @@ TEST(TextureFile, FloatFilesAreLinear) {
   ImageF image;
   TexelFormat format = TexelFormat::Srgb8;
   std::string error;
-  ASSERT_TRUE(loadImageFile(image, format, path.string(), true, error)) << error;
+  ASSERT_TRUE(loadImageFile(image, format, path.string(), true, false, error)) << error;
   EXPECT_EQ(format, TexelFormat::Float32);
   EXPECT_EQ(image.at(0, 0), glm::vec4(0.5f, 2.0f, 0.25f, 0.75f));
   std::filesystem::remove_all(dir);
@@ -225,13 +225,13 @@ TEST(TextureFile, MissingAndGarbageFilesFail) {
   std::string error;
   const std::filesystem::path dir = testTempDir("texfilter-textures-bad-files");
   std::string missing = (dir / "no-such-file.png").string();
-  EXPECT_FALSE(loadImageFile(image, format, missing, true, error));
+  EXPECT_FALSE(loadImageFile(image, format, missing, true, false, error));
   EXPECT_EQ(error.rfind(missing, 0), 0u) << error;
 
   std::filesystem::path garbage = dir / "garbage.png";
   std::ofstream(garbage, std::ios::binary) << "this is not an image at all";
   error.clear();
-  EXPECT_FALSE(loadImageFile(image, format, garbage.string(), true, error));
+  EXPECT_FALSE(loadImageFile(image, format, garbage.string(), true, false, error));
   EXPECT_EQ(error.rfind(garbage.string(), 0), 0u) << error;
   std::filesystem::remove_all(dir);
 }
@@ -248,10 +248,10 @@ TEST(TextureFile, HeaderSizeIsCheckedBeforeAllocating) {
   std::string error;
   rusage before = {}, after = {};
   getrusage(RUSAGE_SELF, &before);
-  EXPECT_FALSE(loadImageFile(image, format, huge.string(), true, error));
+  EXPECT_FALSE(loadImageFile(image, format, huge.string(), true, false, error));
   EXPECT_EQ(error, huge.string() + ": the header describes a 100000 x 100000 image with 3 channel(s); a texture file "
                                    "must be 2D, 1 to 8192 pixels a side");
-  EXPECT_FALSE(loadImageFile(image, format, big.string(), true, error));
+  EXPECT_FALSE(loadImageFile(image, format, big.string(), true, false, error));
   EXPECT_NE(error.find("30000 x 30000"), std::string::npos) << error;
   EXPECT_FALSE(readImage(image, huge.string(), error)); // the test's reader: up to kMaxOutputSize
   EXPECT_NE(error.find("1 to 16384 pixels a side"), std::string::npos) << error;
@@ -268,9 +268,9 @@ TEST(TextureFile, SpecialFilesAreRefusedUnopened) {
   ImageF image;
   TexelFormat format;
   std::string error;
-  EXPECT_FALSE(loadImageFile(image, format, fifo.string(), true, error)); // opening it would block
+  EXPECT_FALSE(loadImageFile(image, format, fifo.string(), true, false, error)); // opening it would block
   EXPECT_EQ(error, fifo.string() + ": is a FIFO (named pipe), not a texture file");
-  EXPECT_FALSE(loadImageFile(image, format, dir.string(), true, error));
+  EXPECT_FALSE(loadImageFile(image, format, dir.string(), true, false, error));
   EXPECT_EQ(error, dir.string() + ": is a folder, not a texture file");
   EXPECT_FALSE(readImage(image, "/dev/zero", error));
   EXPECT_EQ(error, "/dev/zero: is a device, not an image file");
@@ -415,4 +415,65 @@ TEST(Ripmap, MemoryIsAboutFourTimesTheBase) {
   EXPECT_NEAR(ratio, 4.0, 0.05);
   std::vector<ImageF> mips = buildMipChain(noiseImage(256, 256, 1));
   EXPECT_NEAR(double(mipChainTexels(mips)) / (256.0 * 256.0), 4.0 / 3.0, 0.01);
+}
+
+// Writes a w x h image of `channels` channels, all texels `codes`, with OpenImageIO.
+static void writeTestImage(const std::filesystem::path& path, int channels, OIIO::TypeDesc type,
+                           std::vector<uint16_t> codes, const char* colorSpace) {
+  OIIO::ImageSpec spec(2, 1, channels, type);
+  if (colorSpace) spec.attribute("oiio:ColorSpace", colorSpace);
+  if (channels == 2 || channels == 4) spec.alpha_channel = channels - 1;
+  spec.attribute("oiio:UnassociatedAlpha", 1); // the codes are straight alpha
+  std::vector<uint16_t> pixels;
+  for (int i = 0; i < 2; ++i) pixels.insert(pixels.end(), codes.begin(), codes.end());
+  std::vector<uint8_t> bytes(pixels.begin(), pixels.end()); // codes of an 8-bit file as they are
+  auto out = OIIO::ImageOutput::create(path.string());
+  ASSERT_TRUE(out && out->open(path.string(), spec));
+  if (type == OIIO::TypeDesc::UINT8)
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, bytes.data()));
+  else
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, pixels.data()));
+  out->close();
+}
+
+// The colour encoding comes from the file's metadata unless the scene says: a 16-bit PNG marked
+// linear (gAMA 1.0) is linear, an 8-bit one (sRGB by default) is decoded, `srgb = false`
+// overrides it. 16-bit data keeps its 16 bits (float upload).
+TEST(TextureFile, ColourEncodingFromMetadataWithOverride) {
+  const std::filesystem::path dir = testTempDir("texfilter-textures-encoding");
+  ImageF image;
+  TexelFormat format;
+  std::string error;
+  writeTestImage(dir / "linear16.png", 3, OIIO::TypeDesc::UINT16, {32768, 0, 65535}, "Linear");
+  ASSERT_TRUE(loadImageFile(image, format, (dir / "linear16.png").string(), true, true, error)) << error;
+  EXPECT_EQ(format, TexelFormat::Float32);
+  EXPECT_FLOAT_EQ(image.at(0, 0).r, 32768.0f / 65535.0f);
+  writeTestImage(dir / "srgb16.png", 3, OIIO::TypeDesc::UINT16, {32768, 0, 65535}, nullptr);
+  ASSERT_TRUE(loadImageFile(image, format, (dir / "srgb16.png").string(), true, true, error)) << error;
+  EXPECT_FLOAT_EQ(image.at(0, 0).r, srgbToLinear(32768.0f / 65535.0f));
+  writeTestImage(dir / "srgb8.png", 3, OIIO::TypeDesc::UINT8, {128, 0, 255}, nullptr);
+  ASSERT_TRUE(loadImageFile(image, format, (dir / "srgb8.png").string(), true, true, error)) << error;
+  EXPECT_EQ(format, TexelFormat::Srgb8);
+  EXPECT_FLOAT_EQ(image.at(1, 0).r, srgbToLinear(128.0f / 255.0f));
+  ASSERT_TRUE(loadImageFile(image, format, (dir / "srgb8.png").string(), false, false, error)) << error;
+  EXPECT_EQ(format, TexelFormat::Unorm8);
+  EXPECT_FLOAT_EQ(image.at(1, 0).r, 128.0f / 255.0f);
+  std::filesystem::remove_all(dir);
+}
+
+// Grey + alpha: grey to RGB, decoded from sRGB, then premultiplied in linear space (not in the
+// encoded values); a translucent 8-bit file goes up as float so the premultiplied texels survive.
+TEST(TextureFile, GreyAlphaIsPremultipliedInLinear) {
+  const std::filesystem::path dir = testTempDir("texfilter-textures-greyalpha");
+  writeTestImage(dir / "ga.png", 2, OIIO::TypeDesc::UINT8, {200, 51}, nullptr);
+  ImageF image;
+  TexelFormat format;
+  std::string error;
+  ASSERT_TRUE(loadImageFile(image, format, (dir / "ga.png").string(), true, true, error)) << error;
+  EXPECT_EQ(format, TexelFormat::Float32);
+  const float alpha = 51.0f / 255.0f;
+  EXPECT_FLOAT_EQ(image.at(0, 0).a, alpha);
+  EXPECT_FLOAT_EQ(image.at(0, 0).r, srgbToLinear(200.0f / 255.0f) * alpha);
+  EXPECT_EQ(image.at(0, 0).r, image.at(0, 0).g);
+  std::filesystem::remove_all(dir);
 }
