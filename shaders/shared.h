@@ -10,11 +10,17 @@ using mat4 = glm::mat4;
 using vec4 = glm::vec4;
 using vec2 = glm::vec2;
 using ivec2 = glm::ivec2;
+using uint = glm::uint;
+using glm::length;
+using glm::max;
+using glm::exp;
 #define TF_CONST static constexpr int
 #define TF_CONST_FLOAT static constexpr float
+#define TF_FUNCTION inline
 #else
 #define TF_CONST const int
 #define TF_CONST_FLOAT const float
+#define TF_FUNCTION
 #endif
 
 // Descriptor set 0.
@@ -55,6 +61,40 @@ TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction 
 TF_CONST kPixelFilterBox = 0;      // the pixel's square, uniform weights (default)
 TF_CONST kPixelFilterGaussian = 1; // radius 1.5 px, sigma 0.5 px, minus its value at the radius
 
+// The truth's sample pattern, one definition for the host (supersample's passes, gpu/render.cpp)
+// and supersample.frag (supersample-single's loop): sample (i, j) of n x n lies in stratum (i, j)
+// of the pixel filter's support, jittered inside it by a hash of its index alone, so every pixel
+// has the same pattern (the accumulation-buffer method shifts the whole image by one offset per
+// pass). Small integer hash: Jarzynski & Olano 2020, "Hash Functions for GPU Rendering" (pcg).
+TF_FUNCTION uint tf_truthHash(uint v) {
+  uint state = v * 747796405u + 2891336453u;
+  uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+  return (word >> 22u) ^ word;
+}
+
+// The support's half-width in pixels: the pixel's square for the box, radius 1.5 px for the Gaussian.
+TF_CONST_FLOAT kGaussianSigma = 0.5f;
+TF_CONST_FLOAT kGaussianRadius = 1.5f;
+TF_FUNCTION float tf_truthRadius(int pixelFilter) {
+  return pixelFilter == kPixelFilterGaussian ? kGaussianRadius : 0.5f;
+}
+
+// Sample (i, j)'s offset from the pixel centre, in pixels (x right, y down).
+TF_FUNCTION vec2 tf_truthOffset(int i, int j, int n, int pixelFilter) {
+  uint h = tf_truthHash(uint(j * n + i) * 2654435761u + 1u);
+  vec2 jitter = vec2(float(h & 0xffffu), float(h >> 16u)) / 65536.0f;
+  return ((vec2(float(i), float(j)) + jitter) / float(n) * 2.0f - 1.0f) * tf_truthRadius(pixelFilter);
+}
+
+// The pixel filter's weight at that offset (not normalised): 1 for the box; for the Gaussian
+// (pbrt's form) exp(-d^2 / (2 sigma^2)) minus its value at the radius, so it falls to 0 there.
+TF_FUNCTION float tf_truthWeight(vec2 offset, int pixelFilter) {
+  if (pixelFilter != kPixelFilterGaussian) return 1.0f;
+  float k = -0.5f / (kGaussianSigma * kGaussianSigma);
+  float d = length(offset);
+  return max(exp(k * d * d) - exp(k * kGaussianRadius * kGaussianRadius), 0.0f);
+}
+
 // Noise kinds of the stochastic filters (--noise), as texfilter/noise.glsl's TF_NOISE_*.
 TF_CONST kNoiseWhite = 0; // pcg3d hash of (pixel, frame)
 TF_CONST kNoiseR2 = 1;    // Roberts' R_d sequence over frames, hashed offset per pixel
@@ -76,6 +116,8 @@ TF_CONST kFilterDebugCost = 11;
 TF_CONST kFilterSupersample = 12;
 TF_CONST kFilterTrilinearGrad = 13;
 TF_CONST kFilterHardwareLod = 14; // hw-trilinear-lod: textureLod at the sampler's own LOD (hardware.frag)
+// Asset filters: ids 40..49.
+TF_CONST kFilterSupersampleSingle = 40; // supersample-single: the one-pass truth (extends a triangle past its edges)
 // Bicubic and summed-area filters: ids 30..39 (classic.frag; texfilter/bicubic.glsl).
 TF_CONST kFilterBicubicExact = 30;           // bicubic-exact: cubic B-spline, 16 texelFetch
 TF_CONST kFilterBicubicBspline = 31;         // bicubic-bspline: the same from 4 bilinear taps
@@ -99,7 +141,7 @@ layout(push_constant) uniform PushConstants {
   float lodBias;      // added to D (--lod-bias)
   float maxAniso;     // anisotropy clamp for ewa / ewa-approx (--max-aniso)
   ivec2 ripmapBase;   // level (0,0) size of the ripmap atlas
-  int spp;            // supersample: spp x spp samples per pixel
+  int spp;            // supersample: spp x spp samples per pixel (passes of one sample each)
   int pixelFilter;    // supersample: kPixelFilter*
   int affineUv;       // 1: interpolate uv affinely in screen space (noperspective) to show the error
   int costFilter;     // debug-cost: which filter's cost is shown (a kFilter* id)

@@ -1,8 +1,23 @@
 #version 460
-// supersample.frag — the ground truth. N x N stratified (jittered) samples per pixel, box pixel
-// filter by default (--pixel-filter gaussian: gaussianWeight below); each sample evaluates level 0 with bilinear reconstruction at the exact uv of its own
-// sub-pixel position. That uv comes from perspective-correct barycentrics of this pixel's triangle
-// at the sample, not from uv + derivatives * offset, so it stays exact toward the horizon.
+// supersample.frag — the ground truth, two ways; both evaluate level 0 with bilinear
+// reconstruction at each sample's exact uv, at the sample positions of shared.h's
+// tf_truthOffset, weighted by the pixel filter (tf_truthWeight).
+//
+// supersample (kFilterSupersample): one sample per pass. The host draws spp x spp passes, each
+// with the projection shifted so that the pixel centres land on that pass's sample positions
+// (the accumulation-buffer method: Haeberli & Akeley 1990, "The Accumulation Buffer: Hardware
+// Support for High-Quality Rendering", section 4), a depth-only draw first, then this shader's
+// colour added with the pass's weight (blend constants) where the depth is equal: each sample
+// sees the surface that is really there, or the background, so silhouettes, overlaps and the
+// quad diagonal are exact. The sample's uv is the perspective-correct interpolation at the
+// shifted pixel centre.
+//
+// supersample-single (kFilterSupersampleSingle): the one-pass truth it replaced, kept to measure
+// it (tests/render/truth-edges). Each fragment loops over the samples itself and evaluates them
+// on its own triangle's plane, from perspective-correct barycentrics (clipToBarycentric): exact
+// inside a triangle, but past its edges it extends the triangle's plane (wrong at silhouettes,
+// where meshes meet or overlap, and where the uv mapping changes), and a pixel whose centre no
+// triangle covers is the background.
 #extension GL_GOOGLE_include_directive : require
 #include "harness.glsl"
 #include "texfilter/barycentric.glsl"
@@ -17,30 +32,7 @@ mat3 clipToBarycentric(vec4 c0, vec4 c1, vec4 c2) {
   return inverse(m);
 }
 
-// Small integer hash (Jarzynski & Olano 2020, "Hash Functions for GPU Rendering": pcg) for
-// deterministic jitter inside each stratum.
-uint pcgHash(uint v) {
-  uint state = v * 747796405u + 2891336453u;
-  uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
-  return (word >> 22u) ^ word;
-}
-
-vec2 jitter(uvec2 pixel, uint sampleIndex) {
-  uint h = pcgHash(pixel.x + pcgHash(pixel.y + pcgHash(sampleIndex)));
-  return vec2(float(h & 0xffffu), float(h >> 16u)) / 65536.0;
-}
-
-// The Gaussian pixel filter (pbrt's form): exp(-d^2 / (2 sigma^2)) minus its value at the
-// radius, so it falls to 0 there; sigma 0.5 px, radius 1.5 px. Samples beyond the pixel's own
-// square use the same triangle's plane (exact for planes and quads; slightly off at silhouettes).
-const float kGaussianSigma = 0.5;
-const float kGaussianRadius = 1.5;
-float gaussianWeight(float d) {
-  float k = -0.5 / (kGaussianSigma * kGaussianSigma);
-  return max(exp(k * d * d) - exp(k * kGaussianRadius * kGaussianRadius), 0.0);
-}
-
-void main() {
+void supersampleSingle() {
   uint base = vTriangle * 3u;
   vec4 c0 = pc.viewProj * vec4(sceneVertices[base + 0u].position, 1.0);
   vec4 c1 = pc.viewProj * vec4(sceneVertices[base + 1u].position, 1.0);
@@ -49,20 +41,14 @@ void main() {
   mat3 toBary = clipToBarycentric(c0, c1, c2);
 
   int n = max(pc.spp, 1);
-  // The strata tile the filter's support: the pixel's square for the box, the square of radius
-  // 1.5 px around the pixel centre for the Gaussian (whose weight is 0 beyond that radius).
-  bool gaussian = pc.pixelFilter == kPixelFilterGaussian;
-  float radius = gaussian ? kGaussianRadius : 0.5;
-  vec2 pixelOrigin = floor(gl_FragCoord.xy);
-  vec2 centre = pixelOrigin + 0.5;
-  uvec2 pixel = uvec2(pixelOrigin);
+  vec2 centre = floor(gl_FragCoord.xy) + 0.5;
   vec4 sum = vec4(0.0);
   float count = 0.0; // sum of weights
   float samples = 0.0;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
-      vec2 offset = ((vec2(i, j) + jitter(pixel, uint(j * n + i))) / float(n) * 2.0 - 1.0) * radius;
-      float weight = gaussian ? gaussianWeight(length(offset)) : 1.0;
+      vec2 offset = tf_truthOffset(i, j, n, pc.pixelFilter);
+      float weight = tf_truthWeight(offset, pc.pixelFilter);
       if (!(weight > 0.0)) continue;
       vec2 ndc = (centre + offset) / pc.viewport * 2.0 - 1.0;
       vec3 lambda = toBary * vec3(ndc, 1.0);
@@ -77,4 +63,16 @@ void main() {
   }
   outColor = count > 0.0 ? sum / count : textureLod(sceneTexture, vUv, 0.0);
   outStats = vec2(samples * 4.0, kNoLod); // bilinear taps: 4 texels each
+}
+
+void main() {
+  if (kFilterId == kFilterSupersampleSingle) {
+    supersampleSingle();
+    return;
+  }
+  // One sample of the accumulation, added by the blend times the pass's weight (colour and stats
+  // alike): stats x = 4 texels (one bilinear tap) x spp^2 samples x the weighted fraction of
+  // samples that saw geometry (with the box, the texels read); y stays the clear's kNoLod.
+  outColor = textureLod(sceneTexture, vUv, 0.0);
+  outStats = vec2(4.0 * float(pc.spp * pc.spp), 0.0);
 }

@@ -62,6 +62,25 @@ void createPipelineLayout(Renderer& r) {
   VK_CHECK(vkCreatePipelineLayout(r.device->device, &info, nullptr, &r.pipelineLayout));
 }
 
+/// The depth and blend state of a pass. A filter's draw writes depth and colour. The accumulation
+/// truth's depth pass writes depth only; its colour pass adds colour x the pass's weight (the blend
+/// constants) where the depth equals what the depth pass left (the nearest surface only), alpha
+/// kept (the clear's 1). The stats blend the same way (attachments blend alike unless the device
+/// has independentBlend): weight x (texels, 0) added.
+static void passState(PipelinePass pass, VkPipelineDepthStencilStateCreateInfo& depth,
+                      VkPipelineColorBlendAttachmentState (&blends)[2]) {
+  bool accumulate = pass == PipelinePass::TruthAccumulate;
+  depth.depthTestEnable = VK_TRUE;
+  depth.depthWriteEnable = accumulate ? VK_FALSE : VK_TRUE;
+  depth.depthCompareOp = accumulate ? VK_COMPARE_OP_EQUAL : VK_COMPARE_OP_LESS_OR_EQUAL;
+  for (VkPipelineColorBlendAttachmentState& blend : blends)
+    blend.colorWriteMask = pass == PipelinePass::TruthDepth ? 0 : 0xf;
+  if (!accumulate) return;
+  for (VkPipelineColorBlendAttachmentState& blend : blends)
+    blend = {VK_TRUE, VK_BLEND_FACTOR_CONSTANT_COLOR, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_ADD,
+             VK_BLEND_FACTOR_ZERO, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_ADD, 0xf};
+}
+
 static VkPipeline createPipeline(const Renderer& r, VkShaderModule vert, VkShaderModule frag, const PipelineKey& key) {
   // One int per constant_id (shared.h kSpec*), in id order.
   VkSpecializationMapEntry entries[tf::kSpecCount];
@@ -84,17 +103,15 @@ static VkPipeline createPipeline(const Renderer& r, VkShaderModule vert, VkShade
   VkPipelineMultisampleStateCreateInfo multisample = {VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo depth = {VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
-  depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   VkPipelineColorBlendAttachmentState blends[2] = {};
-  for (VkPipelineColorBlendAttachmentState& blend : blends) blend.colorWriteMask = 0xf;
+  passState(key.pass, depth, blends);
   VkPipelineColorBlendStateCreateInfo blend = {VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = 2;
   blend.pAttachments = blends;
-  VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkDynamicState dynamicStates[3] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                     VK_DYNAMIC_STATE_BLEND_CONSTANTS};
   VkPipelineDynamicStateCreateInfo dynamic = {VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = 2;
+  dynamic.dynamicStateCount = key.pass == PipelinePass::TruthAccumulate ? 3 : 2;
   dynamic.pDynamicStates = dynamicStates;
 
   VkFormat colorFormats[2] = {kColorFormat, kStatsFormat};
@@ -105,7 +122,7 @@ static VkPipeline createPipeline(const Renderer& r, VkShaderModule vert, VkShade
 
   VkGraphicsPipelineCreateInfo info = {VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.pNext = &rendering;
-  info.stageCount = 2;
+  info.stageCount = key.pass == PipelinePass::TruthDepth ? 1 : 2; // the depth pass has no fragment shader
   info.pStages = stages;
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;
@@ -124,8 +141,9 @@ static VkPipeline createPipeline(const Renderer& r, VkShaderModule vert, VkShade
 // Every kSpec* of shared.h has its entry below (the ids run 0 .. kSpecCount - 1).
 static_assert(tf::kSpecNoise + 1 == tf::kSpecCount, "a new kSpec* needs its line in pipelineKey");
 
-static PipelineKey pipelineKey(const GpuTexture& texture, const FilterInfo& filter, const RenderSettings& s) {
-  PipelineKey key = {filter.family, {}};
+static PipelineKey pipelineKey(const GpuTexture& texture, const FilterInfo& filter, const RenderSettings& s,
+                               PipelinePass pass) {
+  PipelineKey key = {filter.family, {}, pass};
   key.constants[tf::kSpecFilterId] = filter.shaderId;
   key.constants[tf::kSpecEmulation] = s.emulation;
   key.constants[tf::kSpecWrapMode] = texture.wrapMode;
@@ -135,9 +153,9 @@ static PipelineKey pipelineKey(const GpuTexture& texture, const FilterInfo& filt
   return key;
 }
 
-bool filterPipeline(Renderer& r, const FilterInfo& filter, const RenderSettings& s, int texture, VkPipeline& pipeline,
-                    std::string& error) {
-  PipelineKey key = pipelineKey(r.textures[size_t(texture)], filter, s);
+bool filterPipeline(Renderer& r, const FilterInfo& filter, const RenderSettings& s, int texture, PipelinePass pass,
+                    VkPipeline& pipeline, std::string& error) {
+  PipelineKey key = pipelineKey(r.textures[size_t(texture)], filter, s, pass);
   auto found = r.pipelines.find(key);
   if (found != r.pipelines.end()) { pipeline = found->second; return true; }
   VkShaderModule vert, frag;

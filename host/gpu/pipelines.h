@@ -16,10 +16,11 @@ inline constexpr VkShaderStageFlags kPushConstantStages = VK_SHADER_STAGE_VERTEX
 void createPipelineLayout(Renderer& renderer);
 
 /// The pipeline that draws this filter with these settings on texture `texture` (an index into
-/// renderer.textures: its wrap mode and atlas format are specialization constants), built on first
-/// use; textures alike share it. Returns false with an error when a shader's SPIR-V cannot be read.
+/// renderer.textures: its wrap mode and atlas format are specialization constants) for `pass`,
+/// built on first use; textures alike share it. Returns false with an error when a shader's SPIR-V
+/// cannot be read.
 bool filterPipeline(Renderer& renderer, const FilterInfo& filter, const RenderSettings& settings, int texture,
-                    VkPipeline& pipeline, std::string& error);
+                    PipelinePass pass, VkPipeline& pipeline, std::string& error);
 
 /// Destroys the pipelines, the shader modules and the pipeline layout.
 void destroyPipelines(Renderer& renderer);

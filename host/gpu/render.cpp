@@ -182,29 +182,107 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   return pc;
 }
 
-/// What one draw of a filter binds per batch: the pipeline and descriptor set of each texture.
+/// One pass of the accumulation truth: every pixel is sampled at its centre + offset (pixels; x
+/// right, y down) and the pass adds weight x colour.
+struct TruthPass {
+  glm::vec2 offset;
+  float weight;
+};
+
+/// The n x n samples of shared.h's pattern (tf_truthOffset), those of weight 0 left out (the
+/// Gaussian's corners), the weights normalised to add up to 1.
+static std::vector<TruthPass> truthPasses(int n, int pixelFilter) {
+  n = std::max(n, 1);
+  std::vector<TruthPass> passes;
+  double total = 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      glm::vec2 offset = tf::tf_truthOffset(i, j, n, pixelFilter);
+      float weight = tf::tf_truthWeight(offset, pixelFilter);
+      if (!(weight > 0.0f)) continue;
+      passes.push_back({offset, weight});
+      total += weight;
+    }
+  for (TruthPass& p : passes) p.weight = float(double(p.weight) / total);
+  return passes;
+}
+
+/// What one draw of a filter binds per batch: the pipeline and descriptor set of each texture; for
+/// the accumulation truth its depth pass's pipelines too, and its passes.
 struct FilterBindings {
-  std::vector<VkPipeline> pipelines; // by texture index
+  std::vector<VkPipeline> pipelines; // by texture index (the truth: its colour pass)
+  std::vector<VkPipeline> depthPipelines;
   std::vector<VkDescriptorSet> sets;
+  std::vector<TruthPass> truth; // non-empty: draw as the accumulation truth
 };
 
 /// The pipelines and sets of `filter` for every texture of the scene.
 static bool filterBindings(Renderer& r, const FilterInfo& filter, const RenderSettings& s, FilterBindings& out,
                            std::string& error) {
-  out.pipelines.resize(r.textures.size());
-  out.sets.resize(r.textures.size());
-  for (int t = 0; t < int(r.textures.size()); ++t) {
-    if (!filterPipeline(r, filter, s, t, out.pipelines[size_t(t)], error)) return false;
+  bool accumulate = filter.family == FilterFamily::Supersample && filter.shaderId == tf::kFilterSupersample;
+  if (accumulate) out.truth = truthPasses(s.spp, s.pixelFilter);
+  size_t count = r.textures.size();
+  out.pipelines.resize(count);
+  out.depthPipelines.resize(count);
+  out.sets.resize(count);
+  for (int t = 0; t < int(count); ++t) {
+    PipelinePass pass = accumulate ? PipelinePass::TruthAccumulate : PipelinePass::Draw;
+    if (!filterPipeline(r, filter, s, t, pass, out.pipelines[size_t(t)], error)) return false;
+    if (accumulate && !filterPipeline(r, filter, s, t, PipelinePass::TruthDepth, out.depthPipelines[size_t(t)], error))
+      return false;
     out.sets[size_t(t)] = filterDescriptorSet(r, filter, s.lodBias, t);
   }
   return true;
 }
 
+/// Every batch drawn with `pipelines` (by texture), each with its set and ripmapBase; `blend`: the
+/// blend constants, for pipelines that take them (set after each bind).
+static void recordBatches(const Renderer& r, VkCommandBuffer cmd, const std::vector<VkPipeline>& pipelines,
+                          const FilterBindings& bind, PushConstants pc, const float* blend = nullptr) {
+  VkPipeline bound = VK_NULL_HANDLE;
+  for (const DrawBatch& batch : r.batches) {
+    size_t t = size_t(batch.texture);
+    if (pipelines[t] != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines[t]);
+      if (blend) vkCmdSetBlendConstants(cmd, blend);
+      bound = pipelines[t];
+    }
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &bind.sets[t], 0, nullptr);
+    pc.ripmapBase = glm::ivec2(r.textures[t].image.width, r.textures[t].image.height); // level (0, 0)
+    vkCmdPushConstants(cmd, r.pipelineLayout, kPushConstantStages, 0, sizeof(pc), &pc);
+    vkCmdDraw(cmd, batch.vertexCount, 1, batch.firstVertex, 0);
+  }
+}
+
+/// The accumulation truth inside the current rendering (its area cleared by the caller: colour to
+/// the background, stats to no texels and no LOD): per pass the depth cleared, a depth-only draw,
+/// then the colour draw that adds weight x sample where the depth is equal, both with the
+/// projection shifted so that the pixel centres land on the pass's sample positions (pixel p then
+/// shows what is at p + offset).
+static void recordTruth(const Renderer& r, VkCommandBuffer cmd, const FilterBindings& bind, PushConstants pc,
+                        VkRect2D area) {
+  VkClearAttachment clearDepth = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, {}};
+  clearDepth.clearValue.depthStencil = {1.0f, 0};
+  VkClearRect rect = {area, 0, 1};
+  for (const TruthPass& pass : bind.truth) {
+    // NDC spans 2 over the width (height): moving the image by -offset pixels is -2 offset / size.
+    glm::mat4 shift(1.0f);
+    shift[3] = glm::vec4(-2.0f * pass.offset.x / float(r.width), -2.0f * pass.offset.y / float(r.height), 0.0f, 1.0f);
+    pc.viewProj = shift * r.viewProj;
+    vkCmdClearAttachments(cmd, 1, &clearDepth, 1, &rect);
+    recordBatches(r, cmd, bind.depthPipelines, bind, pc);
+    float constants[4] = {pass.weight, pass.weight, pass.weight, pass.weight};
+    recordBatches(r, cmd, bind.pipelines, bind, pc, constants);
+  }
+}
+
 /// One draw of the scene into `area` of the targets (dynamic rendering), clearing the area first
 /// or loading what is there: one vkCmdDraw per batch, each with its texture's pipeline, set and
-/// ripmapBase.
-static void recordDraw(const Renderer& r, VkCommandBuffer cmd, const FilterBindings& bind, PushConstants pc,
+/// ripmapBase (the accumulation truth: two per batch and pass, into a cleared area).
+static void recordDraw(const Renderer& r, VkCommandBuffer cmd, const FilterBindings& bind, const PushConstants& pc,
                        VkRect2D area, bool clear) {
+  bool truth = !bind.truth.empty();
+  if (truth) clear = true; // it adds into what is there: start from the background
   VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
   VkRenderingAttachmentInfo colors[2] = {};
   VkImageView views[2] = {r.color.view, r.stats.view};
@@ -216,7 +294,7 @@ static void recordDraw(const Renderer& r, VkCommandBuffer cmd, const FilterBindi
     colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   }
   colors[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};      // background: black
-  colors[1].clearValue.color = {{-1.0f, tf::kNoLod, 0.0f, 0.0f}}; // not covered: no texels, no LOD
+  colors[1].clearValue.color = {{truth ? 0.0f : -1.0f, tf::kNoLod, 0.0f, 0.0f}}; // not covered: no texels, no LOD
   VkRenderingAttachmentInfo depth = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = r.depth.view;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -234,18 +312,10 @@ static void recordDraw(const Renderer& r, VkCommandBuffer cmd, const FilterBindi
   VkViewport viewport = {0.0f, 0.0f, float(r.width), float(r.height), 0.0f, 1.0f};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &area);
-  VkPipeline bound = VK_NULL_HANDLE;
-  for (const DrawBatch& batch : r.batches) {
-    size_t t = size_t(batch.texture);
-    if (bind.pipelines[t] != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bind.pipelines[t]);
-      bound = bind.pipelines[t];
-    }
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipelineLayout, 0, 1, &bind.sets[t], 0, nullptr);
-    pc.ripmapBase = glm::ivec2(r.textures[t].image.width, r.textures[t].image.height); // level (0, 0)
-    vkCmdPushConstants(cmd, r.pipelineLayout, kPushConstantStages, 0, sizeof(pc), &pc);
-    vkCmdDraw(cmd, batch.vertexCount, 1, batch.firstVertex, 0);
-  }
+  if (truth)
+    recordTruth(r, cmd, bind, pc, area);
+  else
+    recordBatches(r, cmd, bind.pipelines, bind, pc);
   vkCmdEndRendering(cmd);
 }
 

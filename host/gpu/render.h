@@ -32,16 +32,22 @@ struct RenderSettings {
 
 struct RenderOutput {
   ImageF color;             // linear RGBA read back from the RGBA32F target
-  ImageF stats;             // x: texels read per pixel (-1: no geometry), y: LOD D (tf::kNoLod where none)
+  ImageF stats;             // x: texels read per pixel (-1: no geometry; supersample: 4 spp^2 x the weighted fraction of samples that saw any, 0 for none), y: LOD D (tf::kNoLod where none)
   double gpuMs = -1.0;      // median draw time, -1 when not measured
 };
 
-/// What a pipeline is made of: the family's fragment shader and the specialization constants
-/// (shared.h kSpec*, indexed by constant_id). Filters that differ only in their sampler (the
-/// eight hw-*) share one pipeline.
+/// What a pipeline draws: a filter's image, or one of the two draws of each pass of the
+/// accumulation truth (supersample): depth only, without a fragment shader, then the colour added
+/// where the depth is equal.
+enum class PipelinePass { Draw, TruthDepth, TruthAccumulate };
+
+/// What a pipeline is made of: the family's fragment shader, the specialization constants
+/// (shared.h kSpec*, indexed by constant_id) and the pass. Filters that differ only in their
+/// sampler (the eight hw-*) share one pipeline.
 struct PipelineKey {
   FilterFamily family;
   std::array<int, tf::kSpecCount> constants;
+  PipelinePass pass = PipelinePass::Draw;
   auto operator<=>(const PipelineKey&) const = default;
 };
 

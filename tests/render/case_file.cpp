@@ -100,6 +100,11 @@ bool parseCheck(CheckSpec& s, const toml::node& n, const fs::path& file, std::st
       if (v != "exact" && v != "extend-centre")
         return caseError(error, file, node, "edges: expected \"exact\" or \"extend-centre\"");
       s.edgesExact = v == "exact";
+    } else if (k == "expect") {
+      std::string v = node.value_or(std::string());
+      if (v != "within" && v != "outside")
+        return caseError(error, file, node, "expect: expected \"within\" or \"outside\"");
+      s.expectOutside = v == "outside";
     }
     else if (k == "color") {
       const toml::array* a = node.as_array();
@@ -115,7 +120,8 @@ bool parseCheck(CheckSpec& s, const toml::node& n, const fs::path& file, std::st
                      "reference-nearest, reference or truth");
   if (s.filter.empty()) return caseError(error, file, n, "check: filter missing");
   if (s.kind == "truth") {
-    if (s.filter != "supersample") return caseError(error, file, n, "truth: the filter is supersample");
+    if (s.filter != "supersample" && s.filter != "supersample-single")
+      return caseError(error, file, n, "truth: the filter is supersample or supersample-single");
     if (s.truthSpp < 2 || s.truthSpp > 256) return caseError(error, file, n, "truth_spp: expected 2..256");
     if (!(s.maxFactor > 0.0) || !(s.rmsFactor > 0.0))
       return caseError(error, file, n, "truth: max_factor and rms_factor (> 0) are required");

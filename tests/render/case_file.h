@@ -26,6 +26,8 @@ struct CheckSpec {
   bool edgesExact = false;      // edges = "exact": the GPU truth must be exact at edges too
   double maxFactor = 0.0;       // per-pixel bound: maxFactor x the largest sampling difference
   double rmsFactor = 0.0;       // aggregate bound: rmsFactor x the RMS sampling difference
+  bool expectOutside = false;   // expect = "outside": passes only if the render is outside the bounds
+                                // (shows that a model is measurably wrong, e.g. supersample-single at edges)
 };
 
 struct TwinSpec {

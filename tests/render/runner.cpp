@@ -256,12 +256,14 @@ struct Runner {
                   r.rmsSampling, r.maxError, r.maxBound, r.failing, r.compared, r.rmsError, r.rmsBound, r.edgePixels,
                   c.edgesExact ? "" : " (extend-centre allowance, left out of the rms)", r.fixed, ms);
     writeMask(r.truth, "truth-" + sceneName);
-    if (r.pass) {
-      std::printf("ok   truth %s: %s\n", c.filter.c_str(), msg);
+    std::string mask = "truth-" + sceneName + "-" + c.filter + "-failing";
+    if (c.expectOutside) writeMask(r.mask, mask); // where it is wrong: the point of the check
+    if (r.pass != c.expectOutside) {
+      std::printf("ok   truth %s%s: %s\n", c.filter.c_str(), c.expectOutside ? " (outside, as expected)" : "", msg);
       return;
     }
-    fail("truth %s: %s", c.filter, msg);
-    writeMask(r.mask, "truth-" + sceneName + "-failing");
+    fail("truth %s: %s", c.filter, std::string(c.expectOutside ? "expected outside the bounds, but within: " : "") + msg);
+    if (!c.expectOutside) writeMask(r.mask, mask);
   }
 
   void runTwin(const TwinSpec& t) {

@@ -297,7 +297,9 @@ TEST(MipChain, NpotLevelSizes) {
 }
 
 TEST(MipChain, MeanPreservedForEveryLevel) {
-  const int sizes[][2] = {{13, 7}, {16, 16}, {5, 3}, {1, 9}, {100, 37}, {255, 256}};
+  // NPOT, non-square and 1xN / Nx1: the footprint box keeps every level's mean at level 0's
+  // (the requirement is 1/255; the box's only error is float rounding, so 1e-5; docs/scenes.md).
+  const int sizes[][2] = {{13, 7}, {16, 16}, {5, 3}, {1, 9}, {9, 1}, {1, 1000}, {1000, 1}, {100, 37}, {255, 256}};
   for (const auto& size : sizes) {
     std::vector<ImageF> levels = buildMipChain(noiseImage(size[0], size[1], 7));
     for (size_t k = 1; k < levels.size(); ++k)
