@@ -66,7 +66,7 @@ set(texfilter_gpu_groups
   "gpu.cli|Cli.*|gpu,cli"
   "gpu.sequence|Sequence.*|gpu,cli"
   "gpu.stochastic|Stf.*:StfCli.*|gpu,stochastic"
-  "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
+  "gpu.quality|Gpu.SupersampleConverges:Gpu.SupersampleIsTheOnePassTruthAwayFromEdges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
   "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe"
   "gpu.bicubic|Gpu.Bicubic*|gpu,probe"
   "gpu.compute|Compute.*|gpu,probe")

@@ -456,6 +456,49 @@ TEST_F(Gpu, SupersampleConverges) {
   EXPECT_GT(d8to16, 0.0); // the strata really differ
 }
 
+// Away from edges the accumulation truth (supersample) is the one-pass truth (supersample-single):
+// both take shared.h's samples at the same uv. Compared where the pixel and its 8 neighbours saw
+// geometry in every sample (the truth's stats: 4 spp^2 texels), for both pixel filters. They may
+// differ only by rounding: each uv is a float interpolation (the rasterizer's, or the one-pass
+// truth's barycentrics) of magnitude up to 80 x 512 texels on plane, whose float ulp there is
+// 2^-8 texel (allow 4), and the sampler snaps coordinates to 2^-subTexelPrecisionBits texel;
+// times the largest step between neighbouring texels (checker: light 1 to dark, < 1). Compared from
+// row 50 down (the horizon is at row 42.8: 7 px below it the plane is nearer than about 10 units):
+// toward the horizon the one-pass truth's barycentrics are a quotient by a sum that goes to 0, so
+// their rounding grows past a few ulps (its worst pixels, 2 to 3 rows below the horizon).
+TEST_F(Gpu, SupersampleIsTheOnePassTruthAwayFromEdges) {
+  Scene scene = loadOrDie(sourcePath("scenes/plane.toml"));
+  const int w = 160, h = 90;
+  Render r(scene, w, h);
+  const double bound = 4.0 * std::ldexp(1.0, -8) + std::ldexp(1.0, -int(gDevice->properties.limits.subTexelPrecisionBits));
+  for (int filter : {tf::kPixelFilterBox, tf::kPixelFilterGaussian}) {
+    RenderSettings s;
+    s.spp = 4;
+    s.pixelFilter = filter;
+    RenderOutput accumulated = r.run("supersample", s), single = r.run("supersample-single", s);
+    ASSERT_EQ(accumulated.color.pixels.size(), size_t(w * h));
+    const float full = 4.0f * float(s.spp * s.spp);
+    size_t compared = 0;
+    double worst = 0.0;
+    int worstX = -1, worstY = -1;
+    for (int y = 50; y + 1 < h; ++y)
+      for (int x = 1; x + 1 < w; ++x) {
+        bool inside = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) inside = inside && std::fabs(accumulated.stats.at(x + dx, y + dy).x - full) < 1e-3f;
+        if (!inside) continue;
+        glm::vec4 d = glm::abs(accumulated.color.at(x, y) - single.color.at(x, y));
+        double e = std::max({d.r, d.g, d.b});
+        if (e > worst) { worst = e; worstX = x; worstY = y; }
+        ++compared;
+      }
+    std::printf("[one-pass] pixel filter %d: %zu pixels away from edges, max |supersample - supersample-single| %.6f "
+                "at %d,%d (bound %.4f)\n", filter, compared, worst, worstX, worstY, bound);
+    EXPECT_GT(compared, size_t(w * (h - 51) * 9 / 10));
+    EXPECT_LE(worst, bound);
+  }
+}
+
 // --pixel-filter gaussian (radius 1.5 px, sigma 0.5 px) is a wider, smoother pixel filter than the
 // box: its reference has less total variation (sum of |differences| between neighbours).
 TEST_F(Gpu, GaussianReferenceIsSmootherThanBox) {
