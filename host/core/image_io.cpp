@@ -103,18 +103,13 @@ bool writeImage(const ImageF& image, const std::string& path, std::string& error
   return writeFileAtomic(path, bytes.data(), bytes.size(), error);
 }
 
-bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& path, int maxSide, const char* what,
-                     std::string& error) {
-  if (!checkInputFile(path, what, error)) return false;
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    error = path + ": cannot open " + what + ": " + OIIO::geterror();
-    return false;
-  }
+namespace {
+
+// The pixels of an opened image (`path` names it in errors), after its header's claims are checked.
+bool readOpenedImage(OIIO::ImageInput& input, ImageF& image, ImageFileFormat& format, const std::string& path,
+                     int maxSide, const char* what, std::string& error) {
   // The header's claims, checked before any allocation: a 68-byte PNG may say 100000 x 100000.
-  const OIIO::ImageSpec& spec = in->spec();
+  const OIIO::ImageSpec& spec = input.spec();
   const int w = spec.width, h = spec.height, nc = std::min(spec.nchannels, 4);
   if (w < 1 || h < 1 || w > maxSide || h > maxSide || nc < 1 || spec.depth > 1 || spec.deep) {
     error = path + ": the header describes a " + std::to_string(w) + " x " + std::to_string(h) + " image with " +
@@ -128,11 +123,11 @@ bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& 
   format.linear = OIIO::Strutil::istarts_with(spec.get_string_attribute("oiio:ColorSpace"), "lin");
   // Not value-initialised: a file whose data ends early fails in read_image before the pages are touched.
   std::unique_ptr<float[]> data(new float[size_t(w) * size_t(h) * size_t(nc)]);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.get())) {
-    error = path + ": cannot read " + what + ": " + in->geterror();
+  if (!input.read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.get())) {
+    error = path + ": cannot read " + what + ": " + input.geterror();
     return false;
   }
-  in->close();
+  input.close();
   image = makeImage(w, h, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     const float* p = &data[i * size_t(nc)];
@@ -142,6 +137,43 @@ bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& 
       image.pixels[i] = glm::vec4(p[0], p[1], p[2], nc == 4 ? p[3] : 1.0f);
   }
   return true;
+}
+
+// Alpha as stored (OpenImageIO would premultiply a PNG's on read by default).
+OIIO::ImageSpec readConfig() {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  return config;
+}
+
+} // namespace
+
+bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& path, int maxSide, const char* what,
+                     std::string& error) {
+  if (!checkInputFile(path, what, error)) return false;
+  OIIO::ImageSpec config = readConfig();
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
+  if (!in) {
+    error = path + ": cannot open " + what + ": " + OIIO::geterror();
+    return false;
+  }
+  return readOpenedImage(*in, image, format, path, maxSide, what, error);
+}
+
+bool readImagePixelsInMemory(ImageF& image, ImageFileFormat& format, const std::vector<unsigned char>& bytes,
+                             const std::string& formatHint, const std::string& name, int maxSide, const char* what,
+                             std::string& error) {
+  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+  OIIO::Filesystem::IOProxy* proxy = &reader;
+  OIIO::ImageSpec config = readConfig();
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  // The extension picks the reader, as for a file; the bytes come through the proxy.
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open("embedded." + formatHint, &config);
+  if (!in) {
+    error = name + ": cannot open " + what + " (embedded, format \"" + formatHint + "\"): " + OIIO::geterror();
+    return false;
+  }
+  return readOpenedImage(*in, image, format, name, maxSide, what, error);
 }
 
 bool readImage(ImageF& image, const std::string& path, std::string& error) {

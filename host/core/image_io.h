@@ -39,6 +39,12 @@ struct ImageFileFormat {
 bool readImagePixels(ImageF& image, ImageFileFormat& format, const std::string& path, int maxSide, const char* what,
                      std::string& error);
 
+/// readImagePixels for an image file held in memory (`bytes`, e.g. embedded in a .glb), of the
+/// format `formatHint` names as an extension ("png", "jpg"); `name` names it in errors.
+bool readImagePixelsInMemory(ImageF& image, ImageFileFormat& format, const std::vector<unsigned char>& bytes,
+                             const std::string& formatHint, const std::string& name, int maxSide, const char* what,
+                             std::string& error);
+
 /// Reads an image file back as linear-float RGBA (mainly for tests): 8-bit and 16-bit integer
 /// files (PNG) are decoded from sRGB to linear (alpha kept linear), float files (EXR) are taken
 /// as linear. Grey images are expanded to RGB, a missing alpha becomes 1. Sides up to

@@ -98,9 +98,26 @@ WrapMode wrapOf(const aiMaterial& material, aiTextureType type) {
   return WrapMode::Repeat;
 }
 
-// The base-colour texture of a material: its path resolved to an existing file, or "" for none.
+// An embedded texture: an image file's bytes (mHeight 0: mWidth bytes, as PNG or JPEG are stored
+// in a .glb) are kept for OpenImageIO to decode; raw texels (mHeight > 0) are refused.
+bool keepEmbedded(MeshFileMaterial& out, const aiTexture& texture, const std::string& name, const std::string& label,
+                  std::string& error) {
+  if (texture.mHeight != 0 || texture.mWidth == 0) {
+    error = label + ": its base-colour texture is embedded as raw texels, which texfilter does not read; "
+            "use a variant with image files";
+    return false;
+  }
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(texture.pcData);
+  out.embedded.assign(bytes, bytes + texture.mWidth);
+  out.embeddedFormat = texture.achFormatHint;
+  out.texturePath = name;
+  return true;
+}
+
+// The base-colour texture of a material: its path resolved to an existing file, the bytes of an
+// embedded one, or "" for none.
 bool resolveTexture(MeshFileMaterial& out, const aiScene& scene, const aiMaterial& material, int index,
-                    const fs::path& folder, std::string& error) {
+                    const fs::path& folder, const std::string& modelPath, std::string& error) {
   aiString raw;
   aiTextureType type = aiTextureType_BASE_COLOR;
   if (material.GetTexture(type, 0, &raw) != AI_SUCCESS) {
@@ -109,9 +126,10 @@ bool resolveTexture(MeshFileMaterial& out, const aiScene& scene, const aiMateria
   }
   std::string label = materialLabel(out.name, index);
   std::string text = raw.C_Str();
-  if (scene.GetEmbeddedTexture(raw.C_Str()) || (!text.empty() && text[0] == '*')) {
-    error = label + ": its base-colour texture is embedded in the file, which texfilter does not read; "
-            "use a variant with external image files (e.g. .gltf + .png rather than .glb)";
+  if (const aiTexture* embedded = scene.GetEmbeddedTexture(raw.C_Str()))
+    return keepEmbedded(out, *embedded, modelPath + "#" + text, label, error);
+  if (!text.empty() && text[0] == '*') {
+    error = label + ": its base-colour texture \"" + text + "\" names an embedded image the file does not hold";
     return false;
   }
   std::replace(text.begin(), text.end(), '\\', '/'); // Windows separators, as in many .mtl files
@@ -162,7 +180,7 @@ bool loadMeshFile(MeshFile& out, const std::string& path, int uvSet, const glm::
   out.materials.resize(scene->mNumMaterials);
   for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
     out.materials[m].name = scene->mMaterials[m]->GetName().C_Str();
-    if (used.count(int(m)) && !resolveTexture(out.materials[m], *scene, *scene->mMaterials[m], int(m), folder, error)) {
+    if (used.count(int(m)) && !resolveTexture(out.materials[m], *scene, *scene->mMaterials[m], int(m), folder, path, error)) {
       error = path + ": " + error;
       return false;
     }

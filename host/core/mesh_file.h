@@ -13,7 +13,9 @@
 /// OBJ map_Kd), resolved to an existing file.
 struct MeshFileMaterial {
   std::string name;        // as the file names it ("" when unnamed)
-  std::string texturePath; // absolute; "" when the material has no base-colour texture
+  std::string texturePath; // absolute; "" when the material has no base-colour texture; embedded: "model.glb#*0"
+  std::vector<unsigned char> embedded; // the image file's bytes when the texture is embedded (.glb, data URI)
+  std::string embeddedFormat;          // their format (assimp's achFormatHint: "png", "jpg")
   WrapMode wrap = WrapMode::Repeat; // the texture's u mapping mode (glTF sampler wrapS)
 };
 
@@ -39,6 +41,7 @@ glm::mat4 meshTransformMatrix(const MeshTransform& transform);
 /// model file's folder with Windows '\' separators read as '/'; when that file does not exist, the
 /// file of the same name next to the model (paths written on another machine). Returns false with
 /// a message naming the file and the mesh or material when the file cannot be read or is not a
-/// model, has no triangles, a mesh lacks that uv set, a position or uv is not finite, a texture is
-/// embedded in the file or does not exist.
+/// model, has no triangles, a mesh lacks that uv set, a position or uv is not finite, a texture
+/// does not exist or is embedded uncompressed. An embedded image file (.glb, data URI: PNG, JPEG)
+/// is kept as its bytes.
 bool loadMeshFile(MeshFile& out, const std::string& path, int uvSet, const glm::mat4& model, std::string& error);

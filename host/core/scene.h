@@ -41,7 +41,9 @@ struct TextureDesc {
   TextureKind kind = TextureKind::Checker;
   int size = 512;        // procedural kinds: width = height = size
   int squares = 16;      // checker: squares per side
-  std::string path;      // file: absolute, resolved against the scene file's folder
+  std::string path;      // file: absolute, resolved against the scene file's folder; embedded: "model.glb#*0"
+  std::vector<unsigned char> embedded; // file: an image embedded in a model file (.glb), as stored there
+  std::string embeddedFormat;          // its format as the model names it: "png", "jpg"
   bool srgb = true;      // integer data is sRGB-encoded (float files are always linear)
   bool srgbFromFile = true; // file: srgb from the file's colour-space metadata (the scene's `srgb` overrides)
   WrapMode wrap = WrapMode::Repeat;

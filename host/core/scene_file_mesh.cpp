@@ -37,19 +37,21 @@ bool readTransform(ParseContext& ctx, const toml::node& node, const std::string&
   return true;
 }
 
-// The index of the material texture `path` (wrap) in scene.textures, added when new.
-int materialTexture(Scene& scene, const std::string& path, WrapMode wrap, const std::string& label) {
+// The index of the material's texture (path, wrap) in scene.textures, added when new.
+int materialTexture(Scene& scene, const MeshFileMaterial& material, const std::string& label) {
   for (size_t i = 0; i < scene.textures.size(); ++i) {
     const TextureDesc& t = scene.textures[i];
-    if (t.name.empty() && t.path == path && t.wrap == wrap) return int(i);
+    if (t.name.empty() && t.path == material.texturePath && t.wrap == material.wrap) return int(i);
   }
   TextureDesc tex;
   tex.label = label;
   tex.kind = TextureKind::File;
-  tex.path = path;
+  tex.path = material.texturePath;
+  tex.embedded = material.embedded;
+  tex.embeddedFormat = material.embeddedFormat;
   tex.srgb = true; // base colour is sRGB-encoded (glTF 2.0 spec, "Metallic-Roughness Material")
   tex.srgbFromFile = false;
-  tex.wrap = wrap;
+  tex.wrap = material.wrap;
   scene.textures.push_back(tex);
   return int(scene.textures.size()) - 1;
 }
@@ -88,7 +90,7 @@ bool parseFileMesh(ParseContext& ctx, const toml::table& t, const std::string& n
                       "\" without a base-colour texture; give the mesh a texture = \"name\" of a [[texture]] table");
     } else {
       std::string label = fileName + " material \"" + material.name + "\"";
-      out.texture = materialTexture(scene, material.texturePath, material.wrap, label);
+      out.texture = materialTexture(scene, material, label);
     }
     out.triangles = std::move(part.triangles);
     for (Vertex& v : out.triangles) v.uv *= mesh.repeat;

@@ -163,11 +163,14 @@ ImageF makeProceduralBase(const TextureDesc& desc) {
   return image;
 }
 
-bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, bool srgbFromFile,
-                   std::string& error) {
+bool loadImageFile(ImageF& image, TexelFormat& format, const TextureDesc& desc, std::string& error) {
   ImageFileFormat file;
-  if (!readImagePixels(image, file, path, kMaxTextureSize, "texture file", error)) return false;
-  if (srgbFromFile) srgb = !file.linear;
+  bool read = desc.embedded.empty()
+                  ? readImagePixels(image, file, desc.path, kMaxTextureSize, "texture file", error)
+                  : readImagePixelsInMemory(image, file, desc.embedded, desc.embeddedFormat, desc.path, kMaxTextureSize,
+                                            "texture image", error);
+  if (!read) return false;
+  bool srgb = desc.srgbFromFile ? !file.linear : desc.srgb;
   // Integer data with srgb set is sRGB-encoded; float data is linear.
   format = file.eightBit ? (srgb ? TexelFormat::Srgb8 : TexelFormat::Unorm8) : TexelFormat::Float32;
   // Straight alpha is read as stored, decoded, then premultiplied in linear space: filtering then
@@ -211,7 +214,7 @@ bool buildSceneTexture(TextureData& texture, const TextureDesc& desc, std::strin
   texture.wrap = desc.wrap;
   if (desc.kind == TextureKind::File) {
     ImageF base;
-    if (!loadImageFile(base, texture.format, desc.path, desc.srgb, desc.srgbFromFile, error))
+    if (!loadImageFile(base, texture.format, desc, error))
       return false;
     texture.levels = buildMipChain(base);
     return true;

@@ -55,14 +55,15 @@ ImageF makeProceduralBase(const TextureDesc& desc);
 /// The solid colour of mip level `level` in the miplevels texture (linear RGB, alpha 1).
 glm::vec4 miplevelColor(int level);
 
-/// Loads an image file with OpenImageIO (PNG, JPEG, EXR, TIFF...). Integer sources (8- or 16-bit)
-/// are decoded from sRGB when srgb is set, or with srgbFromFile when the file's metadata does not
-/// say linear (OpenImageIO's oiio:ColorSpace: "Linear" for a PNG with gAMA 1.0, "sRGB" for most
-/// 8-bit files); float sources are always linear. The file is checked before it is opened
-/// and its header before anything is allocated (readImagePixels, core/image_io.h): at most
-/// kMaxTextureSize a side. Returns false with a message naming the path on error.
-bool loadImageFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, bool srgbFromFile,
-                   std::string& error);
+/// Loads a file texture with OpenImageIO (PNG, JPEG, EXR, TIFF...): desc.path, or desc.embedded
+/// (an image file's bytes from a model). Integer sources (8- or 16-bit) are decoded from sRGB when
+/// desc.srgb is set, or with desc.srgbFromFile when the file's metadata does not say linear
+/// (OpenImageIO's oiio:ColorSpace: "Linear" for a PNG with gAMA 1.0, "sRGB" for most 8-bit
+/// files); float sources are always linear. Straight alpha is premultiplied after the decode. The
+/// file is checked before it is opened and its header before anything is allocated
+/// (readImagePixels, core/image_io.h): at most kMaxTextureSize a side. Returns false with a
+/// message naming the path on error.
+bool loadImageFile(ImageF& image, TexelFormat& format, const TextureDesc& desc, std::string& error);
 
 /// Number of mip levels of a w x h texture down to 1x1: floor(log2(max(w, h))) + 1.
 int mipLevelCount(int width, int height);

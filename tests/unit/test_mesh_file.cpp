@@ -2,6 +2,7 @@
 // transforms, material textures (Windows paths), and each bad file as a scene error at its line.
 #include "core/mesh_file.h"
 #include "core/scene.h"
+#include "core/textures.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -124,6 +125,30 @@ TEST(MeshFile, SceneTextureOverridesTheMaterials) {
   EXPECT_EQ(maxU, 12.0f); // the file's u reaches 6; repeat = 2
 }
 
+// A .glb holds its texture inside: the material keeps the image file's bytes, and the texture
+// built from them is the one the .gltf variant reads from CesiumLogoFlat.png, texel for texel.
+TEST(MeshFile, GlbEmbeddedTextureIsTheGltfVariantsImage) {
+  REQUIRE_MODELS();
+  Scene glb, gltf;
+  std::string error;
+  ASSERT_TRUE(parseScene(glb, fileMeshScene(model("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")), "s.toml", error)) << error;
+  ASSERT_TRUE(parseScene(gltf, fileMeshScene(model("glTF2/BoxTextured-glTF/BoxTextured.gltf")), "s.toml", error)) << error;
+  ASSERT_EQ(glb.textures.size(), 1u);
+  EXPECT_FALSE(glb.textures[0].embedded.empty());
+  EXPECT_EQ(glb.textures[0].embeddedFormat, "png");
+  EXPECT_NE(glb.textures[0].path.find("BoxTextured.glb#*0"), std::string::npos) << glb.textures[0].path;
+  TextureData fromGlb, fromGltf;
+  ASSERT_TRUE(buildSceneTexture(fromGlb, glb.textures[0], error)) << error;
+  ASSERT_TRUE(buildSceneTexture(fromGltf, gltf.textures[0], error)) << error;
+  ASSERT_EQ(fromGlb.levels[0].width, 211);
+  EXPECT_EQ(fromGlb.format, fromGltf.format);
+  EXPECT_TRUE(fromGlb.levels[0].pixels == fromGltf.levels[0].pixels);
+  // Bytes that are no image: an error naming the model's texture.
+  glb.textures[0].embedded.assign(64, 0x7f);
+  EXPECT_FALSE(buildSceneTexture(fromGlb, glb.textures[0], error));
+  EXPECT_NE(error.find("BoxTextured.glb#*0"), std::string::npos) << error;
+}
+
 TEST(MeshFile, BadFilesAreErrorsAtThePathLine) {
   REQUIRE_MODELS();
   expectError(fileMeshScene("no/such.gltf"), "s.toml:7: [[mesh]] #1 path = \"no/such.gltf\"", "no such file");
@@ -133,7 +158,6 @@ TEST(MeshFile, BadFilesAreErrorsAtThePathLine) {
   expectError(fileMeshScene(model("glTF2/BoxTextured-glTF/BoxTextured.gltf"), "uv_set = 1\n"), "s.toml:7: ",
               "has no uv set 1");
   expectError(fileMeshScene(model("OBJ/testpoints.obj")), "s.toml:7: ", "no triangles");
-  expectError(fileMeshScene(model("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")), "s.toml:7: ", "embedded");
   expectError(fileMeshScene(model("OBJ/spider.obj"), "uv_set = 8\n"), "s.toml:8: ", "uv_set = 8: must be in [0, 7]");
   expectError(fileMeshScene(model("OBJ/spider.obj"), "transform = { scale = 0 }\n"), "s.toml:8: ", "must be > 0");
   expectError(fileMeshScene(model("OBJ/spider.obj"), "transform = { turn = 1 }\n"), "s.toml:8: ", "turn: unknown key");

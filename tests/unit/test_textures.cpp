@@ -163,6 +163,17 @@ TEST(TextureScene, FormatsAndWrap) {
   EXPECT_EQ(tex.format, TexelFormat::Float32);
 }
 
+// loadImageFile on a file texture at `path` with the scene's srgb (fromFile: the key left out).
+static bool loadFile(ImageF& image, TexelFormat& format, const std::string& path, bool srgb, bool fromFile,
+                     std::string& error) {
+  TextureDesc desc;
+  desc.kind = TextureKind::File;
+  desc.path = path;
+  desc.srgb = srgb;
+  desc.srgbFromFile = fromFile;
+  return loadImageFile(image, format, desc, error);
+}
+
 TEST(TextureFile, LoadsPngWrittenWithOiio) {
   const std::filesystem::path dir = testTempDir("texfilter-textures-png");
   std::filesystem::path path = dir / "grey2x2.png";
@@ -177,7 +188,7 @@ TEST(TextureFile, LoadsPngWrittenWithOiio) {
   ImageF image;
   TexelFormat format = TexelFormat::Float32;
   std::string error;
-  ASSERT_TRUE(loadImageFile(image, format, path.string(), true, false, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, path.string(), true, false, error)) << error;
   EXPECT_EQ(format, TexelFormat::Srgb8);
   ASSERT_EQ(image.width, 2);
   ASSERT_EQ(image.height, 2);
@@ -185,7 +196,7 @@ TEST(TextureFile, LoadsPngWrittenWithOiio) {
   EXPECT_EQ(image.at(1, 0).r, image.at(1, 0).b);                     // grey -> rgb
   EXPECT_EQ(image.at(0, 1), glm::vec4(1.0f));                        // missing alpha -> 1
 
-  ASSERT_TRUE(loadImageFile(image, format, path.string(), false, false, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, path.string(), false, false, error)) << error;
   EXPECT_EQ(format, TexelFormat::Unorm8);
   EXPECT_FLOAT_EQ(image.at(1, 0).r, 128.0f / 255.0f);
 
@@ -213,7 +224,7 @@ TEST(TextureFile, FloatFilesAreLinear) {
   ImageF image;
   TexelFormat format = TexelFormat::Srgb8;
   std::string error;
-  ASSERT_TRUE(loadImageFile(image, format, path.string(), true, false, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, path.string(), true, false, error)) << error;
   EXPECT_EQ(format, TexelFormat::Float32);
   EXPECT_EQ(image.at(0, 0), glm::vec4(0.5f, 2.0f, 0.25f, 0.75f));
   std::filesystem::remove_all(dir);
@@ -225,13 +236,13 @@ TEST(TextureFile, MissingAndGarbageFilesFail) {
   std::string error;
   const std::filesystem::path dir = testTempDir("texfilter-textures-bad-files");
   std::string missing = (dir / "no-such-file.png").string();
-  EXPECT_FALSE(loadImageFile(image, format, missing, true, false, error));
+  EXPECT_FALSE(loadFile(image, format, missing, true, false, error));
   EXPECT_EQ(error.rfind(missing, 0), 0u) << error;
 
   std::filesystem::path garbage = dir / "garbage.png";
   std::ofstream(garbage, std::ios::binary) << "this is not an image at all";
   error.clear();
-  EXPECT_FALSE(loadImageFile(image, format, garbage.string(), true, false, error));
+  EXPECT_FALSE(loadFile(image, format, garbage.string(), true, false, error));
   EXPECT_EQ(error.rfind(garbage.string(), 0), 0u) << error;
   std::filesystem::remove_all(dir);
 }
@@ -248,10 +259,10 @@ TEST(TextureFile, HeaderSizeIsCheckedBeforeAllocating) {
   std::string error;
   rusage before = {}, after = {};
   getrusage(RUSAGE_SELF, &before);
-  EXPECT_FALSE(loadImageFile(image, format, huge.string(), true, false, error));
+  EXPECT_FALSE(loadFile(image, format, huge.string(), true, false, error));
   EXPECT_EQ(error, huge.string() + ": the header describes a 100000 x 100000 image with 3 channel(s); a texture file "
                                    "must be 2D, 1 to 8192 pixels a side");
-  EXPECT_FALSE(loadImageFile(image, format, big.string(), true, false, error));
+  EXPECT_FALSE(loadFile(image, format, big.string(), true, false, error));
   EXPECT_NE(error.find("30000 x 30000"), std::string::npos) << error;
   EXPECT_FALSE(readImage(image, huge.string(), error)); // the test's reader: up to kMaxOutputSize
   EXPECT_NE(error.find("1 to 16384 pixels a side"), std::string::npos) << error;
@@ -268,9 +279,9 @@ TEST(TextureFile, SpecialFilesAreRefusedUnopened) {
   ImageF image;
   TexelFormat format;
   std::string error;
-  EXPECT_FALSE(loadImageFile(image, format, fifo.string(), true, false, error)); // opening it would block
+  EXPECT_FALSE(loadFile(image, format, fifo.string(), true, false, error)); // opening it would block
   EXPECT_EQ(error, fifo.string() + ": is a FIFO (named pipe), not a texture file");
-  EXPECT_FALSE(loadImageFile(image, format, dir.string(), true, false, error));
+  EXPECT_FALSE(loadFile(image, format, dir.string(), true, false, error));
   EXPECT_EQ(error, dir.string() + ": is a folder, not a texture file");
   EXPECT_FALSE(readImage(image, "/dev/zero", error));
   EXPECT_EQ(error, "/dev/zero: is a device, not an image file");
@@ -447,17 +458,17 @@ TEST(TextureFile, ColourEncodingFromMetadataWithOverride) {
   TexelFormat format;
   std::string error;
   writeTestImage(dir / "linear16.png", 3, OIIO::TypeDesc::UINT16, {32768, 0, 65535}, "Linear");
-  ASSERT_TRUE(loadImageFile(image, format, (dir / "linear16.png").string(), true, true, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, (dir / "linear16.png").string(), true, true, error)) << error;
   EXPECT_EQ(format, TexelFormat::Float32);
   EXPECT_FLOAT_EQ(image.at(0, 0).r, 32768.0f / 65535.0f);
   writeTestImage(dir / "srgb16.png", 3, OIIO::TypeDesc::UINT16, {32768, 0, 65535}, nullptr);
-  ASSERT_TRUE(loadImageFile(image, format, (dir / "srgb16.png").string(), true, true, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, (dir / "srgb16.png").string(), true, true, error)) << error;
   EXPECT_FLOAT_EQ(image.at(0, 0).r, srgbToLinear(32768.0f / 65535.0f));
   writeTestImage(dir / "srgb8.png", 3, OIIO::TypeDesc::UINT8, {128, 0, 255}, nullptr);
-  ASSERT_TRUE(loadImageFile(image, format, (dir / "srgb8.png").string(), true, true, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, (dir / "srgb8.png").string(), true, true, error)) << error;
   EXPECT_EQ(format, TexelFormat::Srgb8);
   EXPECT_FLOAT_EQ(image.at(1, 0).r, srgbToLinear(128.0f / 255.0f));
-  ASSERT_TRUE(loadImageFile(image, format, (dir / "srgb8.png").string(), false, false, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, (dir / "srgb8.png").string(), false, false, error)) << error;
   EXPECT_EQ(format, TexelFormat::Unorm8);
   EXPECT_FLOAT_EQ(image.at(1, 0).r, 128.0f / 255.0f);
   std::filesystem::remove_all(dir);
@@ -471,7 +482,7 @@ TEST(TextureFile, GreyAlphaIsPremultipliedInLinear) {
   ImageF image;
   TexelFormat format;
   std::string error;
-  ASSERT_TRUE(loadImageFile(image, format, (dir / "ga.png").string(), true, true, error)) << error;
+  ASSERT_TRUE(loadFile(image, format, (dir / "ga.png").string(), true, true, error)) << error;
   EXPECT_EQ(format, TexelFormat::Float32);
   const float alpha = 51.0f / 255.0f;
   EXPECT_FLOAT_EQ(image.at(0, 0).a, alpha);
