@@ -28,6 +28,7 @@ set(TEXFILTER_SHADER_SOURCES
   shaders/aniso.frag
   shaders/supersample.frag
   shaders/stochastic.frag
+  shaders/sat_build.comp
 )
 set(TEXFILTER_SPIRV_DIR ${CMAKE_BINARY_DIR}/shaders)
 set(TEXFILTER_SPIRV)

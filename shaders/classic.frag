@@ -11,6 +11,8 @@
 //                          -catmull-rom from 9 bilinear taps through the trilinear sampler
 //   smart-bicubic          bicubic-bspline magnified, trilinear (textureLod) from D = 1, lerped
 //                          in between
+//   sat                    box average over the footprint's bounding rectangle from the
+//                          summed-area table satTable (texfilter/sat.glsl)
 //   debug-lod              D as a colour ramp (below)
 //   debug-aniso            rho_max / rho_min as a colour ramp (below)
 // Inputs: harnessUv() (perspective or affine), harnessDerivatives() (kDerivMode: fine or
@@ -21,7 +23,8 @@
 // (0 = exact; 8 = lavapipe's 8-bit UNORM path; 4 = Vulkan's minimum mipmapPrecisionBits).
 // Mip-nearest on lavapipe rounds the exact log2 when no LOD bias is set, so it keeps the exact D
 // there.
-// outStats = (texels read by the filter, D after bias; kNoLod for nearest / bilinear).
+// outStats = (texels read by the filter, D after bias; kNoLod for nearest / bilinear / bicubic /
+// sat). sat applies the bias by scaling the derivatives by 2^bias, as the aniso family does.
 //
 // debug-lod ramp (linear RGB, D clamped to [-2, 10]; anchors every 2 levels, linear between):
 //   D = -2 navy (0, 0, 0.4)     magnified 4x
@@ -48,6 +51,7 @@
 #include "texfilter/bilinear.glsl"
 #include "texfilter/trilinear.glsl"
 #include "texfilter/bicubic.glsl"
+#include "texfilter/sat.glsl"
 
 // The debug-lod colour of D (see the header).
 vec3 debugLodColor(float d) {
@@ -142,6 +146,12 @@ void main() {
     color = tf_smart_bicubic_lambda(sceneTexture, uv, d);
     float trilinearTexels = float(harnessTrilinearTexels(d, levels));
     stats = vec2(d >= 1.0 ? trilinearTexels : (d > 0.0 ? 16.0 + trilinearTexels : 16.0), d);
+    break;
+  }
+  case kFilterSat: {
+    int texels;
+    color = tf_sat(satTable, uv, duvDx * exp2(pc.lodBias), duvDy * exp2(pc.lodBias), wrap, texels);
+    stats = vec2(float(texels), kNoLod);
     break;
   }
   case kFilterDebugLod:

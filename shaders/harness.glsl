@@ -23,6 +23,7 @@ layout(constant_id = kSpecNoise) const int kNoise = 2; // kNoise* (= TF_NOISE_*)
 layout(set = 0, binding = kBindingTexture) uniform sampler2D sceneTexture;
 layout(set = 0, binding = kBindingRipmap) uniform sampler2D ripmapAtlas;
 layout(set = 0, binding = kBindingNoise) uniform sampler2D noiseTile; // blue-noise tile (RGBA, texelFetch)
+layout(set = 0, binding = kBindingSat) uniform usampler2D satTable; // summed-area table (RGBA32UI, texelFetch)
 
 layout(location = 0) in vec2 vUv;
 layout(location = 1) noperspective in vec2 vUvAffine;

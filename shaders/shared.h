@@ -22,6 +22,7 @@ TF_CONST kBindingTexture = 0;  // sampler2D: the scene texture with its mip chai
 TF_CONST kBindingRipmap = 1;   // sampler2D: the ripmap atlas (read with texelFetch)
 TF_CONST kBindingVertices = 2; // storage buffer: the flattened triangle list (vertex pulling)
 TF_CONST kBindingNoise = 3;    // sampler2D: the blue-noise tile of the stochastic filters (RGBA32F, texelFetch)
+TF_CONST kBindingSat = 4;      // usampler2D: the texture's summed-area table (RGBA32UI, (w+1) x (h+1), texelFetch)
 
 // Colour attachments.
 TF_CONST kAttachmentColor = 0; // RGBA32F linear colour
@@ -76,12 +77,13 @@ TF_CONST kFilterDebugCost = 11;
 TF_CONST kFilterSupersample = 12;
 TF_CONST kFilterTrilinearGrad = 13;
 TF_CONST kFilterHardwareLod = 14; // hw-trilinear-lod: textureLod at the sampler's own LOD (hardware.frag)
-// Bicubic and summed-area filters: ids 30..39 (classic.frag; texfilter/bicubic.glsl).
+// Bicubic and summed-area filters: ids 30..39 (classic.frag; texfilter/bicubic.glsl, texfilter/sat.glsl).
 TF_CONST kFilterBicubicExact = 30;           // bicubic-exact: cubic B-spline, 16 texelFetch
 TF_CONST kFilterBicubicBspline = 31;         // bicubic-bspline: the same from 4 bilinear taps
 TF_CONST kFilterBicubicCatmullRom = 32;      // bicubic-catmull-rom: Catmull-Rom from 9 bilinear taps
 TF_CONST kFilterBicubicCatmullRomExact = 33; // bicubic-catmull-rom-exact: Catmull-Rom, 16 texelFetch
 TF_CONST kFilterSmartBicubic = 34;           // smart-bicubic: bicubic magnified, trilinear from D = 1
+TF_CONST kFilterSat = 35;                    // sat: box average from the summed-area table (texfilter/sat.glsl)
 // Stochastic filters (stochastic.frag): one texel per pixel, drawn with its filter weight.
 TF_CONST kFilterStfBilinear = 20;
 TF_CONST kFilterStfTrilinear = 21;

@@ -9,6 +9,7 @@ add_executable(texfilter_unit_tests
   unit/test_reference.cpp
   unit/test_reference_ewa.cpp
   unit/test_reference_bicubic.cpp
+  unit/test_reference_sat.cpp
   unit/test_metrics.cpp
   unit/test_report_page.cpp
   unit/test_files.cpp

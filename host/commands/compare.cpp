@@ -109,9 +109,11 @@ static bool writeOutputs(const std::string& staging, const RenderOutput& referen
   return writeImage(sheet, staging + "/sheet.png", error);
 }
 
-/// The texture memory a filter reads: level 0 only, the mip chain, or the ripmap's atlas.
+/// The texture memory a filter reads: level 0 only, the mip chain, the ripmap's atlas, or the
+/// summed-area table.
 static size_t textureBytesRead(const FilterInfo& f, const Renderer& renderer) {
   if (f.shaderId == tf::kFilterRipmap) return renderer.ripmapBytes;
+  if (f.shaderId == tf::kFilterSat) return renderer.satBytes;
   bool level0 = f.sampler.levelZeroOnly || f.shaderId == tf::kFilterNearest || f.shaderId == tf::kFilterBilinear ||
                 f.shaderId == tf::kFilterStfBilinear || f.shaderId == tf::kFilterStfBicubic;
   return level0 ? renderer.level0Bytes : renderer.textureBytes;
@@ -153,8 +155,10 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
           {"memory", {{"level0_bytes", renderer.level0Bytes},
                       {"mip_chain_bytes", renderer.textureBytes},
                       {"ripmap_bytes", renderer.ripmapBytes},
+                      {"sat_bytes", renderer.satBytes},
                       {"mip_chain_over_level0", double(renderer.textureBytes) / double(renderer.level0Bytes)},
-                      {"ripmap_over_level0", double(renderer.ripmapBytes) / double(renderer.level0Bytes)}}},
+                      {"ripmap_over_level0", double(renderer.ripmapBytes) / double(renderer.level0Bytes)},
+                      {"sat_over_level0", double(renderer.satBytes) / double(renderer.level0Bytes)}}},
           {"render_wall_s", wallSeconds}, // rendering and metrics, before the files are written
           {"filters", filters}};
 }

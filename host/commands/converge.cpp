@@ -148,7 +148,7 @@ int runConverge(ConvergeCommand& c, const std::string& deviceName) {
   }
   StagedFolder out; // nothing appears in DIR until everything is written
   RendererRequest request;
-  request.withRipmap = findFilter(filter->twin)->family == FilterFamily::Aniso; // ewa's twin reads it
+  request.withRipmap = readsLargeTables(*findFilter(filter->twin)); // ewa's twin reads it
   request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
     if (beginStagedFolder(out, c.outDir, error)) return int(kExitOk);
     printError("--out " + error);

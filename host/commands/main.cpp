@@ -122,7 +122,7 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   if (!checkRenderOptions(cmd, filter)) return kExitBadInput;
   RenderSession session;
   RendererRequest request;
-  request.withRipmap = filter->family == FilterFamily::Aniso; // the atlas is 4x the texture: only when used
+  request.withRipmap = readsLargeTables(*filter); // the atlas and the table are 4x the texture: only when used
   int code = openRenderer(session, cmd.common, deviceName, request);
   if (code != kExitOk) return code;
   RenderOutput output;

@@ -13,6 +13,7 @@ add_library(texfilter_core STATIC
   reference.cpp
   reference_ewa.cpp
   reference_bicubic.cpp
+  reference_sat.cpp
   metrics.cpp
   blue_noise.cpp
   accumulate.cpp

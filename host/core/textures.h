@@ -84,6 +84,10 @@ Ripmap buildRipmap(const ImageF& base);
 /// Copies level (i, j) out of a ripmap atlas (for tests and CPU references).
 ImageF ripmapLevel(const Ripmap& rip, int i, int j);
 
+/// A texel value as the GPU stores it: linear -> 8-bit code (sRGB-encoded for Srgb8) -> linear;
+/// Float32 unchanged.
+glm::vec4 quantizeTexel(glm::vec4 linear, TexelFormat format);
+
 /// Bytes a mip chain and a ripmap take in the given format (for the memory report).
 size_t texelBytes(TexelFormat format);
 size_t mipChainTexels(const std::vector<ImageF>& levels);

@@ -7,6 +7,7 @@ add_library(texfilter_gpu STATIC
   render.cpp
   pipelines.cpp
   descriptors.cpp
+  summed_area.cpp
   timestamps.cpp
 )
 target_link_libraries(texfilter_gpu PUBLIC texfilter_core Vulkan::Vulkan)

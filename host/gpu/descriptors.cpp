@@ -23,20 +23,21 @@ static VkSampler createSampler(const Device& device, const SamplerConfig& config
 
 void createDescriptors(Renderer& r) {
   VkDevice device = r.device->device;
-  VkDescriptorSetLayoutBinding bindings[4] = {};
+  VkDescriptorSetLayoutBinding bindings[5] = {};
   bindings[0] = {uint32_t(tf::kBindingTexture), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[1] = {uint32_t(tf::kBindingRipmap), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[2] = {uint32_t(tf::kBindingVertices), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[3] = {uint32_t(tf::kBindingNoise), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[4] = {uint32_t(tf::kBindingSat), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo setInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  setInfo.bindingCount = 4;
+  setInfo.bindingCount = 5;
   setInfo.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &r.setLayout));
 
-  // One set per filter and texture: 3 combined image samplers and 1 storage buffer each.
+  // One set per filter and texture: 4 combined image samplers and 1 storage buffer each.
   uint32_t sets = uint32_t(allFilters().size() * std::max<size_t>(r.textures.size(), 1));
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3 * sets},
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * sets},
                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets}};
   VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolInfo.maxSets = sets;
@@ -44,8 +45,13 @@ void createDescriptors(Renderer& r) {
   poolInfo.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &r.descriptorPool));
 
-  // The ripmap is read with texelFetch only, so its sampler's address mode plays no part.
+  // The ripmap (and the noise tile and the summed-area table) are read with texelFetch only, so
+  // this sampler's address mode plays no part.
   r.ripmapSampler = createSampler(*r.device, SamplerConfig{}, tf::kWrapRepeat, 0.0f, true);
+  // An integer format has no linear filtering: the summed-area table's sampler is nearest in every
+  // respect (texelFetch ignores it, but the validation layer checks it against the format).
+  SamplerConfig nearest = {.filter = VK_FILTER_NEAREST, .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST, .levelZeroOnly = true};
+  r.satSampler = createSampler(*r.device, nearest, tf::kWrapClamp, 0.0f, true);
 }
 
 static VkDescriptorSet allocateDescriptorSet(const Renderer& r) {
@@ -72,8 +78,10 @@ static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler s
   VkDescriptorImageInfo textureInfo = {sampler, texture.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorImageInfo ripmapInfo = {r.ripmapSampler, texture.ripmap.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkDescriptorImageInfo noiseInfo = {r.ripmapSampler, r.noise.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}; // texelFetch
+  VkImageView satView = texture.sat.view ? texture.sat.view : r.satStandIn.view;
+  VkDescriptorImageInfo satInfo = {r.satSampler, satView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}; // texelFetch
   VkDescriptorBufferInfo bufferInfo = {r.vertices.buffer, 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet writes[4] = {};
+  VkWriteDescriptorSet writes[5] = {};
   for (VkWriteDescriptorSet& write : writes) {
     write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     write.dstSet = set;
@@ -91,7 +99,10 @@ static void writeDescriptors(const Renderer& r, VkDescriptorSet set, VkSampler s
   writes[3].dstBinding = tf::kBindingNoise;
   writes[3].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   writes[3].pImageInfo = &noiseInfo;
-  vkUpdateDescriptorSets(r.device->device, 4, writes, 0, nullptr);
+  writes[4].dstBinding = tf::kBindingSat;
+  writes[4].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[4].pImageInfo = &satInfo;
+  vkUpdateDescriptorSets(r.device->device, 5, writes, 0, nullptr);
 }
 
 VkDescriptorSet filterDescriptorSet(Renderer& r, const FilterInfo& filter, float lodBias, int texture) {
@@ -110,11 +121,12 @@ void destroyDescriptors(Renderer& r) {
   VkDevice device = r.device->device;
   for (auto& [key, sampler] : r.samplers) vkDestroySampler(device, sampler, nullptr);
   vkDestroySampler(device, r.ripmapSampler, nullptr);
+  vkDestroySampler(device, r.satSampler, nullptr);
   vkDestroyDescriptorPool(device, r.descriptorPool, nullptr);
   vkDestroyDescriptorSetLayout(device, r.setLayout, nullptr);
   r.samplers.clear();
   r.filterSets.clear();
-  r.ripmapSampler = VK_NULL_HANDLE;
+  r.ripmapSampler = r.satSampler = VK_NULL_HANDLE;
   r.descriptorPool = VK_NULL_HANDLE;
   r.setLayout = VK_NULL_HANDLE;
 }

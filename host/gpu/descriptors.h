@@ -5,7 +5,7 @@
 #include "gpu/render.h"
 
 /// The set layout (shared.h bindings), a pool with one set per filter and texture, the ripmap's
-/// sampler. Needs renderer.textures' count.
+/// sampler and the summed-area tables'. Needs renderer.textures' count.
 void createDescriptors(Renderer& renderer);
 
 /// This filter's descriptor set for texture `texture` (an index into renderer.textures), (re)written

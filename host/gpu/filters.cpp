@@ -65,6 +65,8 @@ static const std::vector<FilterInfo> kFilters = {
      .family = FilterFamily::Classic, .shaderId = kFilterBicubicCatmullRomExact, .twin = "hw-bilinear", .manual = true},
     {.name = "smart-bicubic", .description = "bicubic-bspline when magnifying, blended into trilinear over D in [0, 1], trilinear beyond",
      .family = FilterFamily::Classic, .shaderId = kFilterSmartBicubic, .twin = "hw-trilinear", .manual = true},
+    {.name = "sat", .description = "summed-area table (Crow 1984): the box average over the footprint's axis-aligned bounding rectangle, corners bilinear",
+     .family = FilterFamily::Classic, .shaderId = kFilterSat, .twin = "hw-trilinear", .manual = true},
     {.name = "stf-bilinear", .description = "stochastic bilinear: one texel of level 0 per pixel, drawn with its bilinear weight (--noise, --frame)",
      .family = FilterFamily::Stochastic, .shaderId = kFilterStfBilinear, .twin = "bilinear", .manual = true},
     {.name = "stf-trilinear", .description = "stochastic trilinear: a level with its blend weight, then stf-bilinear in it; one texel per pixel",
@@ -122,6 +124,10 @@ bool parseFilterList(std::vector<const FilterInfo*>& filters, const std::string&
     return false;
   }
   return true;
+}
+
+bool readsLargeTables(const FilterInfo& filter) {
+  return filter.family == FilterFamily::Aniso || filter.shaderId == kFilterSat;
 }
 
 VkSamplerAddressMode addressMode(int wrapMode) {

@@ -26,7 +26,7 @@ static VkShaderModule createShaderModule(const Device& device, const uint32_t* c
   return module;
 }
 
-static bool loadShader(Renderer& r, const std::string& name, VkShaderModule& module, std::string& error) {
+bool loadShader(Renderer& r, const std::string& name, VkShaderModule& module, std::string& error) {
   auto found = r.shaders.find(name);
   if (found != r.shaders.end()) { module = found->second; return true; }
   std::string path = shaderDirectory() + "/" + name + ".spv";

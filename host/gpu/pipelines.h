@@ -12,6 +12,10 @@ inline constexpr VkFormat kStatsFormat = VK_FORMAT_R32G32_SFLOAT;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 inline constexpr VkShaderStageFlags kPushConstantStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
+/// The shader module `name` ("classic.frag", "sat_build.comp") from shaderDirectory(), loaded on
+/// first use and kept in renderer.shaders. False with an error naming the file if it cannot be read.
+bool loadShader(Renderer& renderer, const std::string& name, VkShaderModule& module, std::string& error);
+
 /// The pipeline layout: the renderer's descriptor set layout and the push constant block.
 void createPipelineLayout(Renderer& renderer);
 

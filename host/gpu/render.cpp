@@ -5,6 +5,8 @@
 
 #include "gpu/descriptors.h"
 #include "gpu/pipelines.h"
+#include "gpu/summed_area.h"
+#include "core/reference_sat.h"
 #include "core/accumulate.h"
 #include "core/blue_noise.h"
 
@@ -68,7 +70,8 @@ static void createTargets(Renderer& r) {
 
 /// Everything createRenderer allocates, for checkDeviceMemory before any of it is.
 static std::vector<PlannedAllocation> plannedAllocations(const std::vector<TextureData>& textures,
-                                                         const std::vector<Ripmap>& layouts, int width, int height) {
+                                                         const std::vector<Ripmap>& layouts,
+                                                         const std::vector<GpuTexture>& gpu, int width, int height) {
   const VkDeviceSize pixels = VkDeviceSize(width) * VkDeviceSize(height);
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   std::vector<PlannedAllocation> planned;
@@ -81,6 +84,10 @@ static std::vector<PlannedAllocation> plannedAllocations(const std::vector<Textu
     planned.push_back({"texture" + which + " with its mip chain", bytes, false});
     planned.push_back({"ripmap atlas" + which, ripmapBytes, false});
     largest = std::max({largest, bytes, ripmapBytes});
+    if (!gpu[i].satProblem.empty()) continue;
+    const VkDeviceSize satBytes = satTableBytes(textures[i].levels[0].width, textures[i].levels[0].height);
+    planned.push_back({"summed-area table" + which, satBytes, false});
+    largest = std::max(largest, satBytes); // its quantised texels' upload buffer is smaller
   }
   planned.push_back({"upload staging buffer", largest, true});
   planned.push_back({"colour target " + size, pixels * 16, false});
@@ -129,7 +136,14 @@ bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, 
       if (error.rfind(scene.path, 0) != 0) error = scene.path + ": " + error;
       return false;
     }
-  if (!checkDeviceMemory(device, plannedAllocations(textures, ripmaps, width, height), error)) return false;
+  r.textures.resize(textures.size());
+  for (size_t i = 0; i < descs.size(); ++i) {
+    const ImageF& base = textures[i].levels[0];
+    std::string problem = withRipmap ? satSizeProblem(base.width, base.height, int(device.properties.limits.maxImageDimension2D))
+                                     : "the renderer was created without the ripmap and summed-area tables";
+    if (!problem.empty()) r.textures[i].satProblem = descs[i].label + ": " + problem;
+  }
+  if (!checkDeviceMemory(device, plannedAllocations(textures, ripmaps, r.textures, width, height), error)) return false;
   // Without the ripmap a 1x1 stand-in keeps the descriptor set valid.
   for (size_t i = 0; i < descs.size(); ++i)
     ripmaps[i] = withRipmap ? buildRipmap(textures[i].levels[0]) : Ripmap{makeImage(1, 1, glm::vec4(0.0f))};
@@ -138,14 +152,14 @@ bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, 
   r.width = width;
   r.height = height;
   r.viewProj = cameraViewProj(scene.camera, float(width) / float(height));
-  r.textures.resize(textures.size());
   createDescriptors(r);
   createPipelineLayout(r);
   for (size_t i = 0; i < textures.size(); ++i) uploadTexture(r, r.textures[i], textures[i], ripmaps[i]);
   uploadNoise(r);
+  createSatStandIn(r);
   uploadTriangles(r, scene);
   createTargets(r);
-  return true;
+  return buildSummedAreas(r, textures, error);
 }
 
 void destroyRenderer(Renderer& r) {
@@ -158,8 +172,10 @@ void destroyRenderer(Renderer& r) {
   for (GpuTexture& texture : r.textures) {
     destroyImage(texture.image, *r.device);
     destroyImage(texture.ripmap, *r.device);
+    destroyImage(texture.sat, *r.device);
   }
   destroyImage(r.noise, *r.device);
+  destroyImage(r.satStandIn, *r.device);
   destroyImage(r.color, *r.device);
   destroyImage(r.stats, *r.device);
   destroyImage(r.depth, *r.device);
@@ -329,6 +345,11 @@ static bool checkFilterSupported(const Renderer& r, const FilterInfo& filter, co
     error = std::string(filter.name) + ": the renderer was created without the ripmap";
     return false;
   }
+  for (const GpuTexture& texture : r.textures)
+    if (filter.shaderId == tf::kFilterSat && !texture.satProblem.empty()) {
+      error = std::string(filter.name) + ": " + texture.satProblem;
+      return false;
+    }
   return true;
 }
 

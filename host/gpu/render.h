@@ -62,10 +62,12 @@ struct ReadbackLayout {
   VkDeviceSize size = 0;
 };
 
-/// One texture of the scene on the device (a [texture] table or a material's): its mip chain and
-/// its ripmap atlas.
+/// One texture of the scene on the device (a [texture] table or a material's): its mip chain, its
+/// ripmap atlas and its summed-area table (gpu/summed_area.h).
 struct GpuTexture {
   Image image, ripmap;
+  Image sat;                    // (w + 1) x (h + 1) RGBA32UI; none where satProblem says why
+  std::string satProblem;       // why the texture has no table ("" when it has one): the sat filter's error
   int wrapMode = 0;             // kWrap* (the pipeline's kSpecWrapMode and the sampler's address mode)
   bool ripmapSrgbBytes = false; // the atlas holds sRGB bytes in a UNORM format (shader decodes)
 };
@@ -78,10 +80,12 @@ struct Renderer {
   std::vector<GpuTexture> textures;
   std::vector<DrawBatch> batches;
   Image noise;                  // the blue-noise tile (core/blue_noise.h), binding kBindingNoise
+  Image satStandIn;             // zero 1x1 RGBA32UI, bound at kBindingSat for textures without a table
   Buffer vertices;
   glm::mat4 viewProj = glm::mat4(1.0f);
   bool hasRipmap = false;
   size_t level0Bytes = 0, textureBytes = 0, ripmapBytes = 0; // for the memory report, all textures
+  size_t satBytes = 0;          // the summed-area tables built (all textures)
   // Targets and readback.
   Image color, stats, depth;
   Buffer readback;
@@ -92,6 +96,7 @@ struct Renderer {
   VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
   VkDescriptorPool descriptorPool = VK_NULL_HANDLE; // one set per filter and texture (see filterSets)
   VkSampler ripmapSampler = VK_NULL_HANDLE;
+  VkSampler satSampler = VK_NULL_HANDLE;        // nearest, for the integer summed-area tables
   std::map<std::string, VkShaderModule> shaders; // by file name: "classic.frag", "scene.vert"
   std::map<PipelineKey, VkPipeline> pipelines;
   std::map<SamplerKey, VkSampler> samplers;
@@ -107,7 +112,8 @@ struct Renderer {
 /// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
 /// Returns false with an error for bad input (e.g. an unreadable texture) — exit code 2.
 /// withRipmap = false skips building the ripmap atlas (4x the texture's memory; seconds for large
-/// textures): the aniso family's filters then refuse to render.
+/// textures) and the summed-area tables: the aniso family's filters and sat then refuse to render.
+/// A texture too large for a table (satSizeProblem) leaves only sat refusing (exit 2).
 bool createRenderer(Renderer& renderer, Device& device, const Scene& scene, int width, int height, std::string& error,
                     bool withRipmap = true);
 

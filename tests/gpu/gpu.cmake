@@ -45,7 +45,8 @@ add_custom_command(
 add_custom_target(texfilter_test_shaders_compute DEPENDS ${texfilter_compute_example_spv})
 
 add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp ${CMAKE_CURRENT_LIST_DIR}/test_sequence.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_bicubic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_stochastic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_compute.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_bicubic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_stochastic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_compute.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_sat.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -69,7 +70,8 @@ set(texfilter_gpu_groups
   "gpu.quality|Gpu.SupersampleConverges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
   "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe"
   "gpu.bicubic|Gpu.Bicubic*|gpu,probe"
-  "gpu.compute|Compute.*|gpu,probe")
+  "gpu.compute|Compute.*|gpu,probe"
+  "gpu.sat|Gpu.Sat*|gpu,probe")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a
 # new TEST_F always runs somewhere; it runs none while the list covers them all.
 set(texfilter_gpu_listed)

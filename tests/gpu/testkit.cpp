@@ -68,16 +68,6 @@ size_t countNonFinite(const ImageF& image) {
   return n;
 }
 
-glm::vec4 quantizeTexel(glm::vec4 linear, TexelFormat format) {
-  if (format == TexelFormat::Float32) return linear;
-  auto code = [](float v) { return std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f; };
-  glm::vec4 q;
-  for (int c = 0; c < 3; ++c)
-    q[c] = format == TexelFormat::Srgb8 ? srgbToLinear(code(linearToSrgb(linear[c]))) : code(linear[c]);
-  q.a = code(linear.a);
-  return q;
-}
-
 std::vector<ImageF> quantizedLevels(const TextureData& texture) {
   std::vector<ImageF> levels = texture.levels;
   for (ImageF& level : levels)

@@ -29,8 +29,7 @@ std::vector<PixelGeometry> scenePixelGeometry(const Scene& scene, int width, int
 /// Pixels with a NaN or Inf in R, G, B or A.
 size_t countNonFinite(const ImageF& image);
 
-/// A texel value as the GPU stores it: linear -> 8-bit code (sRGB-encoded for Srgb8) -> linear.
-glm::vec4 quantizeTexel(glm::vec4 linear, TexelFormat format);
+// quantizeTexel (a texel as the GPU stores it) lives in core/textures.h.
 
 /// The mip chain as uploaded (every level quantized with quantizeTexel; Float32 unchanged).
 std::vector<ImageF> quantizedLevels(const TextureData& texture);

@@ -126,7 +126,7 @@ double maxChannel(glm::vec4 v) { return std::max({v.r, v.g, v.b}); }
 // The fixed widening of the colour range (see the header of this file).
 double fixedTolerance(const ReferenceFilter& filter, const ReferenceTexture& texture, const DeviceLimits& limits) {
   double decode = 0.0;
-  if (texture.format == TexelFormat::Srgb8)
+  if (texture.format == TexelFormat::Srgb8 && filter.decode != TexelDecode::Host)
     decode = filter.decode == TexelDecode::Shader ? kShaderSrgbDecode : limits.srgbDecodeError;
   return decode + kArithmetic + (filter.sampler ? kSamplerRounding : 0.0);
 }
@@ -191,6 +191,7 @@ ReferenceTexture referenceTexture(const TextureData& texture) {
   for (glm::vec4& p : t.ripmap.atlas.pixels) p = quantizeTexel(p, texture.format);
   for (int j = 0; j < t.ripmap.levelsY; ++j)
     for (int i = 0; i < t.ripmap.levelsX; ++i) t.ripmapLevels.push_back(ripmapLevel(t.ripmap, i, j));
+  t.sat = buildSummedArea(t.levels[0]);
   t.format = texture.format;
   t.wrap = texture.wrap;
   return t;

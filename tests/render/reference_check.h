@@ -5,6 +5,7 @@
 #pragma once
 
 #include "gpu/device.h"
+#include "core/reference_sat.h"
 #include "gpu/render.h"
 #include "scene_rays.h"
 
@@ -34,6 +35,7 @@ struct ReferenceTexture {
   std::vector<ImageF> levels; // the mip chain, quantized as uploaded
   Ripmap ripmap;              // the ripmap atlas, quantized as uploaded
   std::vector<ImageF> ripmapLevels; // its level (i, j) at [j * ripmap.levelsX + i]
+  SummedArea sat;             // the summed-area table, as the device builds it (gpu/summed_area.h)
   TexelFormat format = TexelFormat::Srgb8;
   WrapMode wrap = WrapMode::Repeat;
 };
@@ -56,8 +58,9 @@ struct ReferenceInput {
   glm::vec2 duvDx{0.0f}, duvDy{0.0f};
 };
 
-/// Who decodes the texels: the driver (an sRGB format) or the shader (srgb.glsl's polynomial).
-enum class TexelDecode { Driver, Shader };
+/// Who decodes the texels: the driver (an sRGB format), the shader (srgb.glsl's polynomial), or
+/// the host, which quantised them into integers the shader reads exactly (the summed-area table).
+enum class TexelDecode { Driver, Shader, Host };
 
 /// A filter with a CPU reference: `evaluate` returns the range of what the filter computes for
 /// every uv in the input's box (exactly: bilinear-based filters through bilinearRange, which finds

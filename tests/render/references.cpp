@@ -12,6 +12,7 @@
 
 #include "core/reference.h"
 #include "core/reference_ewa.h"
+#include "core/reference_sat.h"
 #include "testkit.h"
 
 #include <cmath>
@@ -134,6 +135,21 @@ ReferenceResult ewaApproxRef(const ReferenceTexture& t, const RenderSettings& s,
   return withLod(r, plan.lod);
 }
 
+// sat (classic.frag, texfilter/sat.glsl; bias as a 2^bias derivative scale): one value at the
+// given inputs. Over the uv box it moves by at most the box's shift over its width per axis (the
+// average of values in [0, 1] over a box w >= 1 texel wide, shifted by d texels, changes by at
+// most d / w), so the range is that much wider; the nine-rectangle float sum is within kArithmetic.
+ReferenceResult satRef(const ReferenceTexture& t, const RenderSettings& s, const DeviceLimits&, const ReferenceInput& in) {
+  float scale = std::exp2(s.lodBias);
+  glm::vec4 c = referenceSat(t.sat, in.uv, in.duvDx * scale, in.duvDy * scale, t.wrap);
+  glm::dvec2 width = 2.0 * glm::dvec2(satHalfExtent(t.sat, in.duvDx * scale, in.duvDy * scale));
+  glm::dvec2 shift = in.uvError * glm::dvec2(t.sat.width, t.sat.height) / width;
+  ReferenceResult r;
+  r.lo = c - float(shift.x + shift.y);
+  r.hi = c + float(shift.x + shift.y);
+  return r;
+}
+
 const ReferenceFilter kReferenceFilters[] = {
     // filter, texel decode, through a hardware sampler, evaluate
     {"nearest", TexelDecode::Driver, false, nearestRef},
@@ -144,6 +160,7 @@ const ReferenceFilter kReferenceFilters[] = {
     {"ripmap", TexelDecode::Shader, false, ripmapRef},
     {"ewa", TexelDecode::Driver, false, ewaRef},
     {"ewa-approx", TexelDecode::Driver, true, ewaApproxRef},
+    {"sat", TexelDecode::Host, false, satRef},
 };
 
 } // namespace

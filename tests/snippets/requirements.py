@@ -45,6 +45,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import snippet_header as sh  # noqa: E402
 
 LITERALS = {"float": "0.5", "int": "1", "uint": "1u", "bool": "true"}
+TEXTURES = {"sampler2D": "req_texture", "usampler2D": "req_utexture"}  # the uniforms a call passes
 
 
 def literal(type_):
@@ -65,8 +66,8 @@ def calls(uses):
                 args = []
                 for p in (p for p in u.params if p.depth <= depth):
                     type_ = t if p.type == "T" else p.type
-                    if type_ == "sampler2D":
-                        args.append("req_texture")
+                    if type_ in TEXTURES:
+                        args.append(TEXTURES[type_])
                     elif p.qualifier in ("out", "inout"):
                         decls.append(f"  {type_} req_out{n} = {literal(type_)};")
                         args.append(f"req_out{n}")
@@ -90,6 +91,13 @@ def sink(number, es):
     return "\n".join(f"float req_float({t} x) {{ return {e}; }}" for t, e in types)
 
 
+def textures(number, es):
+    """The texture uniforms of the scaffolding: usampler2D where the #version has it (GLSL 130,
+    GLSL ES 300), so a snippet that needs it fails one version below for want of it."""
+    has_uint = (es and number >= 300) or (not es and number >= 130)
+    return "uniform sampler2D req_texture;" + ("\nuniform highp usampler2D req_utexture;" if has_uint else "")
+
+
 def shader(version, stage, include=None, uses=(), defines=(), after=(), extensions=()):
     """A generated shader; version is 450 or '310 es'; include None gives the scaffolding only."""
     number = int(str(version).split()[0])
@@ -102,7 +110,7 @@ def shader(version, stage, include=None, uses=(), defines=(), after=(), extensio
     if include:
         lines.append(f'#include "texfilter/{include}"')
     lines += [f"#define {d}" for d in after]
-    lines += ["uniform sampler2D req_texture;", sink(number, es)]
+    lines += [textures(number, es), sink(number, es)]
     legacy = (number < 130 and not es) or (es and number < 300)
     if stage == "comp":
         lines += ["layout(local_size_x = 1) in;", "buffer ReqOut { float value; } req_result;"]
@@ -318,7 +326,7 @@ def default_wrap(s, run, snippets):
         if wrap is None:
             continue
         short = [p for p in u.params if p.depth < wrap.depth]
-        args = ["req_texture" if p.type == "sampler2D" else varying_literal(p.type) for p in short]
+        args = [TEXTURES.get(p.type) or varying_literal(p.type) for p in short]
         calls = {"short": f"{u.name}({', '.join(args)})",
                  "explicit": f"{u.name}({', '.join(args + ['TF_WRAP_MIRROR'])})"}
         variants = {"default": (["TF_DEFAULT_WRAP TF_WRAP_MIRROR"], "short"), "explicit": ([], "explicit"),
@@ -329,7 +337,7 @@ def default_wrap(s, run, snippets):
         for name, (defines, call) in variants.items():
             lines = [f"#version {max(s.base.glsl, 140)}", "#extension GL_GOOGLE_include_directive : require"]
             lines += [f"#define {d}" for d in defines]
-            lines += [f'#include "texfilter/{s.file}"', "uniform sampler2D req_texture;", sink(140, False),
+            lines += [f'#include "texfilter/{s.file}"', textures(140, False), sink(140, False),
                       "out vec4 req_color;", f"void main() {{ req_color = vec4(req_float({calls[call]})); }}", ""]
             path = os.path.join(folder, f"{name}.frag")
             with open(path, "w", encoding="utf-8") as fh:
