@@ -3,6 +3,7 @@
 // buildSummedArea over the texels as uploaded), and the average of any integer rectangle from it
 // equal to the CPU box average of the quantised texels exactly (integer sums, no tolerance). The
 // sat filter's shader is checked against the CPU reference in tests/render/reference-sat.
+#include "core/metrics.h"
 #include "core/reference_sat.h"
 #include "gpu/resources.h"
 #include "gpu_fixture.h"
@@ -42,6 +43,7 @@ std::vector<Scene> satScenes() {
   odd.texture.kind = TextureKind::Zoneplate;
   odd.texture.size = 301;
   odd.texture.wrap = WrapMode::Mirror;
+  odd.textures = {odd.texture}; // a loaded scene draws from its texture list (core/scene.h)
   return {plane, odd};
 }
 

@@ -28,7 +28,8 @@
 //   S(p) = S(X) + f (S(X + 1) - S(X)), X = clamp(floor(p), 0, w - 1), f = p - X, so
 //   S(q) - S(p) = [X0, X1) + f1 [X1, X1 + 1) - f0 [X0, X0 + 1): three integer ranges per axis, nine
 //   integer rectangles in all, each summed in uint from four of the 16 texels S(X0 .. X0 + 1,
-//   X1 .. X1 + 1 ; Y0 .., Y1 ..) before it becomes float. Average = sum / (scale * area).
+//   X1 .. X1 + 1 ; Y0 .. Y0 + 1, Y1 .. Y1 + 1) before it becomes float. Average = sum / (scale
+//   * area).
 //   Wrap: repeat splits the box at the seam into the pieces on each side (up to 2 x 2 pieces, 16
 //   reads each); mirror likewise, the mirrored piece reflected; clamp extrapolates the edge cells
 //   (f outside [0, 1]), which is the edge texels repeated (CLAMP_TO_EDGE).
@@ -62,26 +63,40 @@ ivec2 tf_sat_size(usampler2D table) {
   return max(textureSize(table, 0) - 1, ivec2(1));
 }
 
+/// Row y of the table over the three x ranges of a piece whose corners lie in the cells x.x and
+/// x.y (see the header): S(x.y) - S(x.x), S(x.y + 1) - S(x.y), S(x.x + 1) - S(x.x). 4 texelFetch;
+/// the differences are exact in uint (they wrap, and what they stand for is < 2^32).
+void tf_sat_row(usampler2D table, ivec2 x, int y, out uvec4 r0, out uvec4 r1, out uvec4 r2) {
+  uvec4 a = texelFetch(table, ivec2(x.x, y), 0), b = texelFetch(table, ivec2(x.x + 1, y), 0);
+  uvec4 c = texelFetch(table, ivec2(x.y, y), 0), d = texelFetch(table, ivec2(x.y + 1, y), 0);
+  r0 = c - a;
+  r1 = d - c;
+  r2 = b - a;
+}
+
+/// The three x ranges between two rows (hi - lo: integer rectangles, exact in uint), then float,
+/// weighted by wx.
+vec4 tf_sat_span(vec3 wx, uvec4 lo0, uvec4 lo1, uvec4 lo2, uvec4 hi0, uvec4 hi1, uvec4 hi2) {
+  return wx.x * vec4(hi0 - lo0) + wx.y * vec4(hi1 - lo1) + wx.z * vec4(hi2 - lo2);
+}
+
 /// The sum over the piece [p, q] (texels; q >= p) of the table's bilinearly interpolated texture:
-/// the nine integer rectangles of the header, from 16 texelFetch. n: the texture's size.
+/// the nine integer rectangles of the header, from 16 texelFetch (rows Y0, Y0 + 1, Y1, Y1 + 1).
+/// n: the texture's size.
 vec4 tf_sat_piece(usampler2D table, vec2 p, vec2 q, ivec2 n) {
   ivec2 c0 = clamp(ivec2(floor(p)), ivec2(0), n - 1), c1 = clamp(ivec2(floor(q)), ivec2(0), n - 1);
   vec2 f0 = p - vec2(c0), f1 = q - vec2(c1);
-  ivec4 xs = ivec4(c0.x, c0.x + 1, c1.x, c1.x + 1), ys = ivec4(c0.y, c0.y + 1, c1.y, c1.y + 1);
-  uvec4 s[16];
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) s[4 * j + i] = texelFetch(table, ivec2(xs[i], ys[j]), 0);
-  // The three ranges of each axis as (first, last) indices into xs / ys, and their weights.
-  const ivec3 from = ivec3(0, 2, 0), to = ivec3(2, 3, 1);
-  vec3 wx = vec3(1.0, f1.x, -f0.x), wy = vec3(1.0, f1.y, -f0.y);
-  vec4 sum = vec4(0.0);
-  for (int b = 0; b < 3; ++b)
-    for (int a = 0; a < 3; ++a) {
-      // An integer rectangle in uint (wrapping differences, exact: the result is < 2^32).
-      uvec4 r = s[4 * to[b] + to[a]] - s[4 * to[b] + from[a]] - s[4 * from[b] + to[a]] + s[4 * from[b] + from[a]];
-      sum += (wx[a] * wy[b]) * vec4(r);
-    }
-  return sum;
+  vec3 wx = vec3(1.0, f1.x, -f0.x);
+  ivec2 x = ivec2(c0.x, c1.x);
+  uvec4 u0, u1, u2, v0, v1, v2, s0, s1, s2, t0, t1, t2; // rows Y0, Y0 + 1, Y1, Y1 + 1
+  tf_sat_row(table, x, c0.y, u0, u1, u2);
+  tf_sat_row(table, x, c0.y + 1, v0, v1, v2);
+  tf_sat_row(table, x, c1.y, s0, s1, s2);
+  tf_sat_row(table, x, c1.y + 1, t0, t1, t2);
+  vec4 rows = tf_sat_span(wx, u0, u1, u2, s0, s1, s2);  // [Y0, Y1)
+  vec4 last = tf_sat_span(wx, s0, s1, s2, t0, t1, t2);  // [Y1, Y1 + 1), weight f1.y
+  vec4 first = tf_sat_span(wx, u0, u1, u2, v0, v1, v2); // [Y0, Y0 + 1), weight -f0.y
+  return rows + f1.y * last - f0.y * first;
 }
 
 /// One axis of a box [a, a + w] (texels, 0 < w <= n) cut into its pieces inside one period:
