@@ -51,7 +51,7 @@ compile() {
   mkdir -p "$src" "$spv"
   cp -r shaders "$src/"
   if [[ -n $patch ]]; then patch -s -p1 --fuzz=0 -d "$src" <"$patch"; fi
-  for shader in "$src"/shaders/*.vert "$src"/shaders/*.frag; do
+  for shader in "$src"/shaders/*.vert "$src"/shaders/*.frag "$src"/shaders/*.comp; do
     glslc --target-env=vulkan1.2 -O -Werror -I "$src/shaders" -I "$src/shaders/include" \
       -o "$spv/$(basename "$shader").spv" "$shader"
   done

@@ -58,6 +58,13 @@ glm::uvec4 satRectSum(const SummedArea& sat, int x0, int y0, int x1, int y1) {
   return sat.at(x1, y1) - sat.at(x0, y1) - sat.at(x1, y0) + sat.at(x0, y0); // uint: wraps, exact
 }
 
+glm::u64vec4 satBruteSum(const std::vector<glm::uvec4>& texels, int width, int x0, int y0, int x1, int y1) {
+  glm::u64vec4 sum(0);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) sum += glm::u64vec4(texels[size_t(y) * size_t(width) + size_t(x)]);
+  return sum;
+}
+
 namespace {
 
 // The sum over the piece [p, q] of the interpolated table: per axis the ranges [X0, X1) weight 1,

@@ -46,6 +46,10 @@ SummedArea buildSummedArea(const ImageF& image);
 /// The sum over the texels [x0, x1) x [y0, y1) (0 <= x0 <= x1 <= w, likewise y) from four entries.
 glm::uvec4 satRectSum(const SummedArea& sat, int x0, int y0, int x1, int y1);
 
+/// The same sum texel by texel from the quantised texels (satQuantized, row order, width a row),
+/// in 64 bits: what the table must give, for its checks.
+glm::u64vec4 satBruteSum(const std::vector<glm::uvec4>& texels, int width, int x0, int y0, int x1, int y1);
+
 /// The average over the box [lo, hi] in texels (hi > lo, at most one period wide), the corners
 /// interpolated bilinearly, cut into the wrap mode's pieces; writes their count. (tf_sat_box)
 glm::vec4 referenceSatBox(const SummedArea& sat, glm::vec2 lo, glm::vec2 hi, WrapMode wrap, int* pieces = nullptr);

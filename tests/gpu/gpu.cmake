@@ -13,7 +13,7 @@ target_link_libraries(texfilter_testkit PUBLIC texfilter_core)
 # hard-cap test (Gpu.EwaCapsBoundTexelsRead loads them through TEXFILTER_SHADER_DIR).
 set(texfilter_cap_dir ${CMAKE_BINARY_DIR}/tests/shaders-ewa-lavapipe-cap8)
 set(texfilter_cap_spirv)
-foreach(name scene.vert aniso.frag)
+foreach(name scene.vert aniso.frag sat_build.comp) # sat_build.comp: every renderer builds its tables
   set(spv ${texfilter_cap_dir}/${name}.spv)
   add_custom_command(
     OUTPUT ${spv}

@@ -74,9 +74,7 @@ TEST_F(Gpu, SatTableIsExact) {
       if (x0 > x1) std::swap(x0, x1);
       if (y0 > y1) std::swap(y0, y1);
       if (x0 == x1 || y0 == y1) continue;
-      glm::u64vec4 brute(0);
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) brute += glm::u64vec4(q[size_t(y) * w + x]);
+      glm::u64vec4 brute = satBruteSum(q, w, x0, y0, x1, y1);
       const double area = double(x1 - x0) * double(y1 - y0) * double(cpu.scale);
       glm::dvec4 fromTable = glm::dvec4(satRectSum(gpu, x0, y0, x1, y1)) / area;
       glm::dvec4 boxAverage = glm::dvec4(brute) / area;

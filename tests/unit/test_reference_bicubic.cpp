@@ -5,6 +5,8 @@
 #include "core/reference.h"
 #include "core/reference_bicubic.h"
 
+#include "test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,14 +26,6 @@ ImageF makeRamp(int w, int h) {
   ImageF image = makeImage(w, h, glm::vec4(0.0f));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) image.at(x, y) = glm::vec4(float(x), float(y), float(x - 2 * y + 3), 1.0f);
-  return image;
-}
-
-ImageF makeNoise(int w, int h, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  ImageF image = makeImage(w, h, glm::vec4(0.0f));
-  for (glm::vec4& p : image.pixels) p = glm::vec4(u(rng), u(rng), u(rng), u(rng));
   return image;
 }
 

@@ -5,6 +5,8 @@
 #include "core/reference.h"
 #include "core/reference_sat.h"
 
+#include "test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,14 +14,6 @@
 #include <random>
 
 namespace {
-
-ImageF makeNoise(int w, int h, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  ImageF image = makeImage(w, h, glm::vec4(0.0f));
-  for (glm::vec4& p : image.pixels) p = glm::vec4(u(rng), u(rng), u(rng), u(rng));
-  return image;
-}
 
 // The length of [lo, hi] inside [i, i + 1].
 double overlap(double lo, double hi, int i) { return std::max(0.0, std::min(hi, i + 1.0) - std::max(lo, double(i))); }
@@ -63,9 +57,7 @@ TEST(ReferenceSat, IntegerRectanglesAreExact) {
     int x0 = int(rng() % (w + 1)), x1 = int(rng() % (w + 1)), y0 = int(rng() % (h + 1)), y1 = int(rng() % (h + 1));
     if (x0 > x1) std::swap(x0, x1);
     if (y0 > y1) std::swap(y0, y1);
-    glm::u64vec4 brute(0);
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) brute += glm::u64vec4(q[size_t(y) * w + x]);
+    glm::u64vec4 brute = satBruteSum(q, w, x0, y0, x1, y1);
     glm::uvec4 got = satRectSum(sat, x0, y0, x1, y1);
     ASSERT_EQ(glm::u64vec4(got), brute) << x0 << "," << y0 << " .. " << x1 << "," << y1;
   }

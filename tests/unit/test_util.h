@@ -1,11 +1,23 @@
 // test_util.h — helpers shared by the unit tests.
 #pragma once
 
+#include "core/textures.h"
+
 #include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
+#include <random>
 #include <string>
+
+// A w x h image of uniform random RGBA in [0, 1) (std::mt19937 from `seed`).
+inline ImageF makeNoise(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  ImageF image = makeImage(w, h, glm::vec4(0.0f));
+  for (glm::vec4& p : image.pixels) p = glm::vec4(u(rng), u(rng), u(rng), u(rng));
+  return image;
+}
 
 // A fresh, empty folder <temp>/<name>-<pid> (temp: std::filesystem::temp_directory_path(), /tmp
 // unless TMPDIR says otherwise). The pid keeps concurrent test processes (ctest -j, one process
