@@ -141,7 +141,7 @@ bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, 
     const ImageF& base = textures[i].levels[0];
     std::string problem = withRipmap ? satSizeProblem(base.width, base.height, int(device.properties.limits.maxImageDimension2D))
                                      : "the renderer was created without the ripmap and summed-area tables";
-    if (!problem.empty()) r.textures[i].satProblem = descs[i].label + ": " + problem;
+    if (!problem.empty()) r.textures[i].satProblem = scene.path + ": " + descs[i].label + ": " + problem;
   }
   if (!checkDeviceMemory(device, plannedAllocations(textures, ripmaps, r.textures, width, height), error)) return false;
   // Without the ripmap a 1x1 stand-in keeps the descriptor set valid.

@@ -94,7 +94,7 @@ TEST_F(Gpu, SatRefusesWithoutItsTable) {
   EXPECT_FALSE(renderer.textures[0].sat.image);
   RenderOutput out;
   EXPECT_FALSE(renderFilter(renderer, *findFilter("sat"), RenderSettings{}, out, error));
-  EXPECT_NE(error.find("sat: [texture]: the renderer was created without"), std::string::npos) << error;
+  EXPECT_NE(error.find("plane.toml: [texture]: the renderer was created without"), std::string::npos) << error;
   EXPECT_TRUE(renderFilter(renderer, *findFilter("trilinear"), RenderSettings{}, out, error)) << error;
   destroyRenderer(renderer);
 }
