@@ -121,7 +121,7 @@ int openRenderer(RenderSession& s, CommonOptions& options, const std::string& de
     return closeDevice(s.device, kExitFailure);
   }
   std::string error;
-  if (!createRenderer(s.renderer, s.device, s.scene, s.scene.width, s.scene.height, error, request.withRipmap)) {
+  if (!createRenderer(s.renderer, s.device, s.scene, s.scene.width, s.scene.height, error, request.withRipmap, request.withSat)) {
     printError(error);
     return closeDevice(s.device, kExitBadInput);
   }

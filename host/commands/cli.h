@@ -39,7 +39,8 @@ struct RenderSession {
 
 /// What a command asks of openRenderer beyond the common options.
 struct RendererRequest {
-  bool withRipmap = true;      // false: no ripmap atlas nor summed-area tables (the aniso family and sat then refuse)
+  bool withRipmap = true;      // false: no ripmap atlas (the aniso family's filters then refuse)
+  bool withSat = true;         // false: no summed-area tables (sat then refuses)
   const char* timestampsNeededBy = nullptr; // e.g. "bench": no timestamp queries fails it (exit 1)
   // Runs after the scene is loaded and before the device opens, for what must come in between:
   // compare creates its output folder, view starts GLFW and adds its instance extensions. Returns

@@ -148,7 +148,8 @@ int runConverge(ConvergeCommand& c, const std::string& deviceName) {
   }
   StagedFolder out; // nothing appears in DIR until everything is written
   RendererRequest request;
-  request.withRipmap = readsLargeTables(*findFilter(filter->twin)); // ewa's twin reads it
+  request.withRipmap = readsRipmap(*findFilter(filter->twin)); // ewa's twin reads it
+  request.withSat = false;                                     // no stochastic filter nor twin reads it
   request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
     if (beginStagedFolder(out, c.outDir, error)) return int(kExitOk);
     printError("--out " + error);

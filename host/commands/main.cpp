@@ -122,7 +122,8 @@ static int runRender(RenderCommand& cmd, const std::string& deviceName) {
   if (!checkRenderOptions(cmd, filter)) return kExitBadInput;
   RenderSession session;
   RendererRequest request;
-  request.withRipmap = readsLargeTables(*filter); // the atlas and the table are 4x the texture: only when used
+  request.withRipmap = readsRipmap(*filter); // the atlas and the table are each 4x the texture: only when used
+  request.withSat = readsSat(*filter);
   int code = openRenderer(session, cmd.common, deviceName, request);
   if (code != kExitOk) return code;
   RenderOutput output;

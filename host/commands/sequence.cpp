@@ -325,7 +325,8 @@ int runSequence(SequenceCommand& c, const std::string& deviceName) {
   }
   RendererRequest request;
   // Only the aniso family reads the ripmap atlas (4x the base level's memory): build it for them.
-  request.withRipmap = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return readsLargeTables(*f); });
+  request.withRipmap = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return readsRipmap(*f); });
+  request.withSat = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return readsSat(*f); });
   request.beforeDevice = [&](DeviceOptions&) { // the frame count and the output folder, once the scene is known good
     if (!resolveFrames(s, error)) {
       printError(error);

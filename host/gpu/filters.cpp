@@ -126,9 +126,9 @@ bool parseFilterList(std::vector<const FilterInfo*>& filters, const std::string&
   return true;
 }
 
-bool readsLargeTables(const FilterInfo& filter) {
-  return filter.family == FilterFamily::Aniso || filter.shaderId == kFilterSat;
-}
+bool readsRipmap(const FilterInfo& filter) { return filter.family == FilterFamily::Aniso; }
+
+bool readsSat(const FilterInfo& filter) { return filter.shaderId == kFilterSat; }
 
 VkSamplerAddressMode addressMode(int wrapMode) {
   switch (wrapMode) {

@@ -44,9 +44,10 @@ const FilterInfo* findFilter(const std::string& name, std::string& error);
 /// the known names. "all" excludes the debug views and the reference itself.
 bool parseFilterList(std::vector<const FilterInfo*>& filters, const std::string& list, std::string& error);
 
-/// Whether the filter reads the ripmap atlas or the summed-area tables, which createRenderer
-/// builds only when asked (withRipmap): the aniso family and sat.
-bool readsLargeTables(const FilterInfo& filter);
+/// Whether the filter reads the ripmap atlas (the aniso family) / the summed-area tables (sat),
+/// which createRenderer builds only when asked (withRipmap, withSat).
+bool readsRipmap(const FilterInfo& filter);
+bool readsSat(const FilterInfo& filter);
 
 /// Vulkan address mode of a scene wrap mode (kWrap* value).
 VkSamplerAddressMode addressMode(int wrapMode);

@@ -120,7 +120,7 @@ static bool buildTexture(const Device& device, const TextureDesc& desc, bool wit
 }
 
 bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, int height, std::string& error,
-                    bool withRipmap) {
+                    bool withRipmap, bool withSat) {
   // The camera at this size's aspect ratio (the scene file was checked at its own).
   const char* key = "";
   std::string problem = cameraProblem(scene.camera, float(width) / float(height), key);
@@ -139,8 +139,8 @@ bool createRenderer(Renderer& r, Device& device, const Scene& scene, int width, 
   r.textures.resize(textures.size());
   for (size_t i = 0; i < descs.size(); ++i) {
     const ImageF& base = textures[i].levels[0];
-    std::string problem = withRipmap ? satSizeProblem(base.width, base.height, int(device.properties.limits.maxImageDimension2D))
-                                     : "the renderer was created without the ripmap and summed-area tables";
+    std::string problem = withSat ? satSizeProblem(base.width, base.height, int(device.properties.limits.maxImageDimension2D))
+                                  : "the renderer was created without the summed-area tables";
     if (!problem.empty()) r.textures[i].satProblem = scene.path + ": " + descs[i].label + ": " + problem;
   }
   if (!checkDeviceMemory(device, plannedAllocations(textures, ripmaps, r.textures, width, height), error)) return false;

@@ -112,10 +112,11 @@ struct Renderer {
 /// Uploads the scene (texture, mip chain, ripmap, triangles) and creates W x H targets.
 /// Returns false with an error for bad input (e.g. an unreadable texture) — exit code 2.
 /// withRipmap = false skips building the ripmap atlas (4x the texture's memory; seconds for large
-/// textures) and the summed-area tables: the aniso family's filters and sat then refuse to render.
-/// A texture too large for a table (satSizeProblem) leaves only sat refusing (exit 2).
+/// textures): the aniso family's filters then refuse to render. withSat = false skips the
+/// summed-area tables (as much again): sat refuses. A texture too large for a table
+/// (satSizeProblem) leaves only sat refusing (exit 2).
 bool createRenderer(Renderer& renderer, Device& device, const Scene& scene, int width, int height, std::string& error,
-                    bool withRipmap = true);
+                    bool withRipmap = true, bool withSat = true);
 
 void destroyRenderer(Renderer& renderer);
 

@@ -84,18 +84,18 @@ TEST_F(Gpu, SatTableIsExact) {
 }
 
 TEST_F(Gpu, SatRefusesWithoutItsTable) {
-  // A texture without a table (here: a renderer made without the ripmap and tables; a texture of
+  // A texture without a table (here: a renderer made without the tables; a texture of
   // more than 2^32 / 255 texels takes the same path, its reason from satSizeProblem, unit-tested)
   // leaves sat refusing with the reason, and every other filter rendering.
   Scene scene = loadOrDie(sourcePath("scenes/plane.toml"));
   Renderer renderer;
   std::string error;
-  ASSERT_TRUE(createRenderer(renderer, *gpuTestDevice(), scene, 32, 18, error, false)) << error;
+  ASSERT_TRUE(createRenderer(renderer, *gpuTestDevice(), scene, 32, 18, error, true, false)) << error;
   EXPECT_FALSE(renderer.textures[0].sat.image);
   RenderOutput out;
   EXPECT_FALSE(renderFilter(renderer, *findFilter("sat"), RenderSettings{}, out, error));
   EXPECT_NE(error.find("plane.toml: [texture]: the renderer was created without"), std::string::npos) << error;
-  EXPECT_TRUE(renderFilter(renderer, *findFilter("trilinear"), RenderSettings{}, out, error)) << error;
+  EXPECT_TRUE(renderFilter(renderer, *findFilter("ripmap"), RenderSettings{}, out, error)) << error;
   destroyRenderer(renderer);
 }
 
