@@ -13,7 +13,7 @@ target_link_libraries(texfilter_testkit PUBLIC texfilter_core)
 # hard-cap test (Gpu.EwaCapsBoundTexelsRead loads them through TEXFILTER_SHADER_DIR).
 set(texfilter_cap_dir ${CMAKE_BINARY_DIR}/tests/shaders-ewa-lavapipe-cap8)
 set(texfilter_cap_spirv)
-foreach(name scene.vert aniso.frag)
+foreach(name scene.vert aniso.frag sat_build.comp) # sat_build.comp: every renderer builds its tables
   set(spv ${texfilter_cap_dir}/${name}.spv)
   add_custom_command(
     OUTPUT ${spv}
@@ -45,7 +45,8 @@ add_custom_command(
 add_custom_target(texfilter_test_shaders_compute DEPENDS ${texfilter_compute_example_spv})
 
 add_executable(texfilter_gpu_tests ${CMAKE_CURRENT_LIST_DIR}/test_gpu.cpp ${CMAKE_CURRENT_LIST_DIR}/test_sequence.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_bicubic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_stochastic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_compute.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_bicubic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_stochastic.cpp ${CMAKE_CURRENT_LIST_DIR}/test_compute.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_sat.cpp)
 target_link_libraries(texfilter_gpu_tests PRIVATE texfilter_testkit texfilter_gpu GTest::gtest)
 target_compile_definitions(texfilter_gpu_tests PRIVATE
   TEXFILTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -69,7 +70,8 @@ set(texfilter_gpu_groups
   "gpu.quality|Gpu.SupersampleConverges:Gpu.SupersampleIsTheOnePassTruthAwayFromEdges:Gpu.GaussianReferenceIsSmootherThanBox:Gpu.AnisotropicFiltersBeatTrilinear|gpu,quality"
   "gpu.caps|Gpu.EwaCapsBoundTexelsRead|gpu,probe"
   "gpu.bicubic|Gpu.Bicubic*|gpu,probe"
-  "gpu.compute|Compute.*|gpu,probe")
+  "gpu.compute|Compute.*|gpu,probe"
+  "gpu.sat|Gpu.Sat*|gpu,probe")
 # gpu.other: every test that no group above names (a negative filter built from the list), so a
 # new TEST_F always runs somewhere; it runs none while the list covers them all.
 set(texfilter_gpu_listed)
