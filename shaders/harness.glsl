@@ -8,6 +8,9 @@
 // any declaration (GLSL: before the first non-preprocessor token), so here, first.
 #extension GL_KHR_shader_subgroup_quad : require
 #include "shared.h"
+// EWA's footprint radius (texfilter/ewa.glsl's option, used by ewa, ewa-approx and stf-ewa) is the
+// host's run-time choice here, matched to the truth's pixel filter (host/core/pixel_filter.h).
+#define TF_EWA_RADIUS pc.ewaRadius
 #include "harness_vertices.glsl"
 #include "texfilter/lod.glsl" // tf_derivs_fine, tf_derivs_quad_coarse
 

@@ -54,6 +54,8 @@ TF_CONST kEmulateFractionShift = 8;     // bits 8..11: trilinear blend fraction 
 // Pixel filters of the supersampled reference (--pixel-filter).
 TF_CONST kPixelFilterBox = 0;      // the pixel's square, uniform weights (default)
 TF_CONST kPixelFilterGaussian = 1; // radius 1.5 px, sigma 0.5 px, minus its value at the radius
+TF_CONST_FLOAT kGaussianSigma = 0.5;  // px: the Gaussian pixel filter's sigma (supersample.frag)
+TF_CONST_FLOAT kGaussianRadius = 1.5; // px: where it is cut (its value there subtracted)
 
 // Noise kinds of the stochastic filters (--noise), as texfilter/noise.glsl's TF_NOISE_*.
 TF_CONST kNoiseWhite = 0; // pcg3d hash of (pixel, frame)
@@ -104,6 +106,8 @@ layout(push_constant) uniform PushConstants {
   int affineUv;       // 1: interpolate uv affinely in screen space (noperspective) to show the error
   int costFilter;     // debug-cost: which filter's cost is shown (a kFilter* id)
   int frame;          // stochastic filters: the frame index (--frame; accumulation counts up)
+  float ewaRadius;    // ewa, ewa-approx, stf-ewa: TF_EWA_RADIUS, the footprint circle's radius in px
+                      // (--ewa-radius; by default matched to --pixel-filter: core/pixel_filter.h)
 #ifdef __cplusplus
 };
 static_assert(sizeof(PushConstants) <= 128, "push constants must fit the guaranteed 128 bytes");

@@ -33,8 +33,7 @@ vec2 jitter(uvec2 pixel, uint sampleIndex) {
 // The Gaussian pixel filter (pbrt's form): exp(-d^2 / (2 sigma^2)) minus its value at the
 // radius, so it falls to 0 there; sigma 0.5 px, radius 1.5 px. Samples beyond the pixel's own
 // square use the same triangle's plane (exact for planes and quads; slightly off at silhouettes).
-const float kGaussianSigma = 0.5;
-const float kGaussianRadius = 1.5;
+// kGaussianSigma, kGaussianRadius: shared.h (host/core/pixel_filter.h derives EWA's radius from them).
 float gaussianWeight(float d) {
   float k = -0.5 / (kGaussianSigma * kGaussianSigma);
   return max(exp(k * d * d) - exp(k * kGaussianRadius * kGaussianRadius), 0.0);

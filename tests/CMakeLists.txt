@@ -8,6 +8,7 @@ add_executable(texfilter_unit_tests
   unit/test_textures.cpp
   unit/test_reference.cpp
   unit/test_reference_ewa.cpp
+  unit/test_pixel_filter.cpp
   unit/test_reference_bicubic.cpp
   unit/test_metrics.cpp
   unit/test_report_page.cpp
@@ -29,3 +30,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/lint/lint.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli.cmake)
+
+# tools/plot.py's error-against-cost plot: the Pareto front of a made-up report with a known answer.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME plot_pareto COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot.py)
+set_tests_properties(plot_pareto PROPERTIES LABELS unit)

@@ -5,8 +5,10 @@ usage: plot.py sequence REPORT.json OUTDIR     error.png (RMSE per frame per fil
                                                flicker.png (a bar per filter)
        plot.py converge REPORT.json OUT.png    log-log RMSE against frames accumulated, per noise
                                                kind, vs the twin and vs the truth
+       plot.py compare REPORT.json OUTDIR      pareto.png: RMSE vs truth against GPU ms (log x),
+                                               a point per filter, the Pareto front drawn
 
-One subcommand per kind of report; `texfilter sequence` and `converge` run this script themselves
+One subcommand per kind of report; `texfilter sequence`, `compare` and `converge` run this script themselves
 (host/commands/plots.cpp), installed as share/texfilter/plot.py. Exit codes: 0 ok, 2 bad
 arguments or report, 3 matplotlib missing (the message names the Debian package).
 """
@@ -171,6 +173,98 @@ def run_converge(args):
     return 0
 
 
+def dominates(q, p):
+    """True when point q = (ms, rmse, ...) is at most as slow and at most as wrong as p, and
+    strictly better in one of the two."""
+    return q[0] <= p[0] and q[1] <= p[1] and (q[0] < p[0] or q[1] < p[1])
+
+
+def pareto_front(points):
+    """The points (ms, rmse, name) that no other point dominates, by time: the lower-left front of
+    error against cost. Exact duplicates are both on it (neither dominates the other)."""
+    return sorted((p for p in points if not any(dominates(q, p) for q in points)), key=lambda p: (p[0], p[1]))
+
+
+def compare_points(report):
+    """(ms, rmse, name, manual) per filter of a compare report with an error and a time: not the
+    debug views (no error), untimed renders (gpu_ms -1), nor a stochastic filter's mean of N
+    frames (gpu_ms is one frame's, its error N frames')."""
+    points = []
+    for entry in report["filters"]:
+        ms, rmse = number(entry.get("gpu_ms")), number((entry.get("vs_reference") or {}).get("rmse"))
+        if entry.get("accumulated_frames") or not ms > 0 or math.isnan(rmse):
+            continue
+        points.append((ms, rmse, entry["name"], bool(entry.get("manual"))))
+    return points
+
+
+# Label offsets in points, tried in turn so that neighbouring labels do not sit on each other.
+LABEL_OFFSETS = [(5, 3), (5, -9), (-5, 3), (-5, -9), (5, 10), (-5, 10), (5, -16), (-5, -16)]
+
+
+def label_points(ax, points, color_of):
+    """Names beside the points; each label takes the first offset whose box overlaps no label
+    placed before (else the first offset)."""
+    fig = ax.figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    placed = []
+    for ms, rmse, name, manual in sorted(points, key=lambda p: (p[1], p[0])):
+        for i, (dx, dy) in enumerate(LABEL_OFFSETS):
+            text = ax.annotate(name, (ms, rmse), xytext=(dx, dy), textcoords="offset points", fontsize=7,
+                               color=color_of[manual], ha="left" if dx > 0 else "right")
+            box = text.get_window_extent(renderer).expanded(1.05, 1.1)
+            if not any(box.overlaps(other) for other in placed) or i == len(LABEL_OFFSETS) - 1:
+                placed.append(box)
+                break
+            text.remove()
+
+
+def plot_compare_pareto(plt, report, path):
+    points = compare_points(report)
+    color_of = {False: "C0", True: "C3"}
+    fig, ax = plt.subplots(figsize=(10, 6))
+    for manual, marker, label in ((False, "o", "hardware sampler (hw-*)"), (True, "s", "manual (shader)")):
+        pts = [p for p in points if p[3] == manual]
+        ax.scatter([p[0] for p in pts], [p[1] for p in pts], color=color_of[manual], marker=marker, s=22,
+                   label=label, zorder=3)
+    front = pareto_front(points)
+    if front:
+        xs, ys = [front[0][0]], [front[0][1]]
+        for ms, rmse, _, _ in front[1:]:  # a staircase: the least error each time buys
+            xs += [ms, ms]
+            ys += [ys[-1], rmse]
+        ax.plot(xs, ys, color="grey", linewidth=1, linestyle="--", zorder=2)
+        ax.scatter([p[0] for p in front], [p[1] for p in front], s=90, facecolors="none", edgecolors="black",
+                   linewidths=0.8, zorder=4, label="Pareto front: no filter both faster and more accurate")
+    ax.set_xscale("log")
+    ticker = plt.matplotlib.ticker
+    ax.xaxis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda x, _: "%g" % x))  # 5, 10, 20: not 10^1
+    ax.xaxis.set_minor_formatter(ticker.NullFormatter())
+    ax.set_xlabel("GPU ms per frame (log scale)")
+    ax.set_ylabel("RMSE vs truth (linear RGB)")
+    ax.set_ylim(bottom=0.0)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize="small", loc="upper right")
+    ax.set_title("error against cost: %s, %dx%d, truth %dx%d spp, %s pixel filter, EWA radius %g px (%s)" % (
+        report["scene"], report["width"], report["height"], report["spp"], report["spp"], report["pixel_filter"],
+        report["ewa_radius"], report["device"].split(" / ")[0]), fontsize="small")
+    fig.tight_layout()
+    label_points(ax, points, color_of)
+    save(fig, path)
+    plt.close(fig)
+
+
+def run_compare(args):
+    report = load_report(args.report, "compare", "filters")
+    if report is None:
+        return 2
+    plt = load_pyplot()
+    plot_compare_pareto(plt, report, os.path.join(args.outdir, "pareto.png"))
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     kinds = parser.add_subparsers(dest="kind", required=True)
@@ -182,6 +276,10 @@ def main():
     converge.add_argument("report")
     converge.add_argument("out")
     converge.set_defaults(run=run_converge)
+    compare = kinds.add_parser("compare", help="pareto.png (error against cost) of a compare report.json")
+    compare.add_argument("report")
+    compare.add_argument("outdir")
+    compare.set_defaults(run=run_compare)
     args = parser.parse_args()
     return args.run(args)
 

@@ -2,6 +2,7 @@
 """Print the results table of a `texfilter compare` or `texfilter sequence` report.json as Markdown.
 
 usage: tools/results-table.py REPORT.json [--replace README.md]
+       tools/results-table.py --ranking REPORT.json [REPORT.json ...]
 
 compare: filter | RMSE vs truth | PSNR vs truth | twin | PSNR vs twin | GPU ms |
 ratio to hw-trilinear | texels/pixel. A missing field prints "–"; the ratio column is "–"
@@ -10,6 +11,9 @@ sequence (its report has "command": "sequence"): filter | RMSE mean | RMSE worst
 flicker | change per frame | GPU ms per frame, then a row for the truth's own change. With --replace FILE, the lines between
 `<!-- results:begin -->` and `<!-- results:end -->` in FILE are replaced by the table
 (written to a temporary file, then renamed); otherwise the table goes to stdout.
+--ranking (compare reports, e.g. one per truth): per report a column of filters by RMSE vs truth,
+best first, with GPU ms, the name in bold where the filter is on the Pareto front of error
+against cost (tools/plot.py's pareto_front and points: the same as pareto.png's).
 Standard library only.
 """
 import argparse
@@ -18,6 +22,7 @@ import math
 import sys
 
 from mdblock import replace_block
+from plot import compare_points, pareto_front
 
 DASH = "–"
 
@@ -94,16 +99,46 @@ def sequence_table(report):
     return "\n".join(rows) + "\n"
 
 
+def ranking_table(reports):
+    """Rank | per report: filter (bold on the front), RMSE, GPU ms; rows as long as the longest."""
+    columns = []
+    for report in reports:
+        points = compare_points(report)
+        front = {p[2] for p in pareto_front(points)}
+        columns.append([(f"**{name}**" if name in front else name, f"{rmse:.4f}", f"{ms:.2f}")
+                        for ms, rmse, name, _ in sorted(points, key=lambda p: (p[1], p[0]))])
+    heads = ["rank"] + [h for r in reports for h in
+                        (f"{get(r, 'scene')}, {get(r, 'pixel_filter')} truth (EWA radius {get(r, 'ewa_radius')} px)",
+                         "RMSE", "GPU ms")]
+    rows = ["| " + " | ".join(heads) + " |", "| ---: " + "| --- | ---: | ---: " * len(reports) + "|"]
+    for i in range(max((len(c) for c in columns), default=0)):
+        cells = [str(i + 1)] + [x for c in columns for x in (c[i] if i < len(c) else ("", "", ""))]
+        rows.append("| " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
+def load(path):
+    with open(path, encoding="utf-8") as fh:
+        report = json.load(fh)
+    if not isinstance(report, dict):
+        raise ValueError(f"{path}: not a JSON object")
+    return report
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("report", help="report.json written by texfilter compare or texfilter sequence")
+    parser.add_argument("report", nargs="+", help="report.json written by texfilter compare or texfilter sequence")
     parser.add_argument("--replace", metavar="FILE", help="replace the results block (compare) or the sequence block of FILE")
+    parser.add_argument("--ranking", action="store_true", help="the filters of each compare report by RMSE, side by side")
     args = parser.parse_args(argv)
     try:
-        with open(args.report, encoding="utf-8") as fh:
-            report = json.load(fh)
-        if not isinstance(report, dict):
-            raise ValueError(f"{args.report}: not a JSON object")
+        reports = [load(path) for path in args.report]
+        if args.ranking:
+            sys.stdout.write(ranking_table(reports))
+            return 0
+        if len(reports) > 1:
+            raise ValueError("one report at a time without --ranking")
+        report = reports[0]
         sequence = report.get("command") == "sequence"
         block = sequence_table(report) if sequence else table(report)
         if args.replace:

@@ -2,6 +2,7 @@
 #include "commands/cli.h"
 
 #include "core/files.h"
+#include "core/pixel_filter.h"
 #include "shared.h"
 
 #include <cerrno>
@@ -47,6 +48,8 @@ bool loadSceneForCommand(Scene& scene, CommonOptions& options) {
   if (options.affine) scene.affineUv = true;
   options.settings.affineUv = scene.affineUv;
   options.settings.pixelFilter = options.pixelFilter == "gaussian" ? tf::kPixelFilterGaussian : tf::kPixelFilterBox;
+  // EWA's footprint radius follows the truth's pixel filter unless --ewa-radius overrides it.
+  options.settings.ewaRadius = options.ewaRadius > 0.0f ? options.ewaRadius : ewaRadiusForPixelFilter(options.settings.pixelFilter);
   options.settings.emulation = (options.emulateLavapipe ? tf::kEmulateLavapipe : 0) |
                                (options.mipFractionBits << tf::kEmulateFractionShift);
   if (!parseDerivMode(options.settings.derivMode, options.derivs, error) ||

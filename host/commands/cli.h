@@ -26,6 +26,7 @@ struct CommonOptions {
   bool emulateLavapipe = false;// --emulate-lavapipe
   int mipFractionBits = 0;     // --mip-fraction-bits
   std::string pixelFilter = "box"; // --pixel-filter box|gaussian
+  float ewaRadius = 0.0f;      // --ewa-radius in px; 0: matched to the pixel filter (core/pixel_filter.h)
   std::string noise = "blue";  // --noise white|r2|blue (stochastic filters)
 };
 

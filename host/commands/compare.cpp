@@ -3,6 +3,7 @@
 // half-written, and no empty DIR.
 #include "commands/compare.h"
 
+#include "commands/plots.h"
 #include "commands/report_pages.h"
 #include "gpu/filters.h"
 #include "core/files.h"
@@ -121,7 +122,7 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
                        const std::vector<FilterResult>& results, double referenceMs, double wallSeconds) {
   json filters = json::array();
   for (const FilterResult& r : results) {
-    json entry = {{"name", r.name}, {"filter", r.filter->name}, {"gpu_ms", r.output.gpuMs}};
+    json entry = {{"name", r.name}, {"filter", r.filter->name}, {"manual", r.filter->manual}, {"gpu_ms", r.output.gpuMs}};
     if (r.accumulated > 0) entry["accumulated_frames"] = r.accumulated; // gpu_ms: one frame's
     entry["vs_reference"] = r.filter->debug ? json(nullptr) : metricsJson(r.vsReference);
     if (r.hasTwin) {
@@ -135,7 +136,8 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
     filters.push_back(entry);
   }
   const RenderSettings& s = c.common.settings;
-  return {{"scene", scene.name},
+  return {{"command", "compare"},
+          {"scene", scene.name},
           {"scene_file", scene.path},
           {"width", renderer.width},
           {"height", renderer.height},
@@ -146,6 +148,7 @@ static json reportJson(const Scene& scene, const Renderer& renderer, const Compa
           {"reference_gpu_ms", referenceMs},
           {"derivs", c.common.derivs},
           {"max_aniso", s.maxAniso},
+          {"ewa_radius", s.ewaRadius},
           {"lod_bias", s.lodBias},
           {"affine_uv", s.affineUv},
           {"noise", noiseName(s.noise)},
@@ -245,7 +248,8 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   if (code == kExitOk) {
     double wall = secondsSince(start);
     json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
-    if (!writeOutputs(out.staging, reference, results, error) || !writeJsonFile(out.staging + "/report.json", report, error) ||
+    if (!writeOutputs(out.staging, reference, results, error) ||
+        !writeReportAndPlots(out.staging, "compare", out.staging, {"pareto.png"}, report, error) ||
         !writeComparePage(out.staging, report, error) ||
         !publishStagedFolder(out, error))
       code = fail(out.blocked ? kExitBadInput : kExitFailure); // a folder in the way is the user's to move

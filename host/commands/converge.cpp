@@ -86,19 +86,7 @@ json reportJson(const RenderSession& session, const ConvergeCommand& c, const Fi
 
 /// report.json, then converge.png drawn from it, then report.json with what became of the plot.
 bool writeReportAndPlot(const std::string& folder, json report, std::string& error) {
-  std::string path = folder + "/report.json";
-  if (!writeJsonFile(path, report, error)) return false;
-  PlotResult plot = runPlotScript("converge", {path, folder + "/converge.png"});
-  if (plot.status == PlotStatus::Failed) {
-    error = plot.message;
-    return false;
-  }
-  if (plot.status == PlotStatus::Unavailable) printError("warning: converge: no plot (converge.png): " + plot.message);
-  bool drawn = plot.status == PlotStatus::Ok;
-  report["plots"] = {{"status", drawn ? "drawn" : "skipped"},
-                     {"files", drawn ? json({"converge.png"}) : json::array()},
-                     {"message", plot.message}};
-  return writeJsonFile(path, report, error);
+  return writeReportAndPlots(folder, "converge", folder + "/converge.png", {"converge.png"}, report, error);
 }
 
 /// The renders and the files; returns the exit code.

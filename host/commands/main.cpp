@@ -41,6 +41,9 @@ static void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
       ->check(CLI::IsMember({"box", "gaussian"}));
   cmd->add_option("--max-aniso", o.settings.maxAniso, "ewa / ewa-approx eccentricity clamp (default 16)")
       ->check(finiteRange(1.0f, 64.0f));
+  cmd->add_option("--ewa-radius", o.ewaRadius,
+                  "ewa / ewa-approx / stf-ewa footprint radius in px (default: matched to --pixel-filter, box 0.70, gaussian 1.13)")
+      ->check(finiteRange(0.05f, 8.0f));
   cmd->add_option("--lod-bias", o.settings.lodBias, "LOD bias added to D (sampler mipLodBias for hw-*)")
       ->check(finiteRange(-16.0f, 16.0f));
   cmd->add_option("--derivs", o.derivs, "manual filters' derivatives: fine (dFdxFine) or coarse (2x2 quad, as lavapipe)")

@@ -1,6 +1,8 @@
 // plots.cpp — find python3 and tools/plot.py, run it, and tell a missing matplotlib from a failure.
 #include "commands/plots.h"
 
+#include "commands/cli.h"
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -101,4 +103,23 @@ PlotResult runPlotScript(const std::string& kind, const std::vector<std::string>
     result.status = PlotStatus::Ok;
   }
   return result;
+}
+
+bool writeReportAndPlots(const std::string& folder, const std::string& kind, const std::string& target,
+                         const std::vector<std::string>& files, nlohmann::json& report, std::string& error) {
+  std::string path = folder + "/report.json";
+  if (!writeJsonFile(path, report, error)) return false;
+  PlotResult plots = runPlotScript(kind, {path, target});
+  if (plots.status == PlotStatus::Failed) {
+    error = plots.message;
+    return false;
+  }
+  std::string names;
+  for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
+  if (plots.status == PlotStatus::Unavailable) printError("warning: " + kind + ": no plots (" + names + "): " + plots.message);
+  bool drawn = plots.status == PlotStatus::Ok;
+  report["plots"] = {{"status", drawn ? "drawn" : "skipped"},
+                     {"files", drawn ? nlohmann::json(files) : nlohmann::json::array()},
+                     {"message", plots.message}};
+  return writeJsonFile(path, report, error);
 }

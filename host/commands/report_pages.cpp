@@ -54,6 +54,7 @@ std::vector<ReportColumn> compareColumns() {
 /// The lines both commands' headers share: scene, size, device, the truth and the options.
 std::vector<std::pair<std::string, std::string>> renderHeader(const json& r) {
   std::string options = "derivs " + r["derivs"].get<std::string>() + " · max aniso " + number(r["max_aniso"], "%g") +
+                        " · EWA radius " + number(r["ewa_radius"], "%g px") +
                         " · LOD bias " + number(r["lod_bias"], "%g") + " · uv " + (r["affine_uv"].get<bool>() ? "affine" : "perspective-correct");
   return {{"scene", r["scene"].get<std::string>() + " (" + r["scene_file"].get<std::string>() + ")"},
           {"size", std::to_string(r["width"].get<int>()) + "×" + std::to_string(r["height"].get<int>())},
@@ -114,6 +115,11 @@ std::vector<std::pair<std::string, std::string>> sequenceHeader(const json& r) {
   return header;
 }
 
+/// Why a page has no plots (report.json's "plots", commands/plots.h), as a note.
+void addPlotsNote(ReportPage& page, const json& report) {
+  if (report["plots"]["status"] != "drawn") page.notes.push_back("no plots: " + report["plots"]["message"].get<std::string>());
+}
+
 std::string pathIn(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
 } // namespace
@@ -125,8 +131,10 @@ bool writeComparePage(const std::string& dir, const json& report, std::string& e
   page.data = report;
   page.rowsKey = "filters";
   page.columns = compareColumns();
+  addPlotsNote(page, report);
   for (const json& filter : report["filters"]) compareLayers(dir, filter, page.images);
-  addFolderFiles(page, dir, {{"sheet.png", "the contact sheet (sheet.png)"}});
+  addFolderFiles(page, dir, {{"sheet.png", "the contact sheet (sheet.png)"},
+                             {"pareto.png", "error against cost: RMSE vs the truth over GPU ms, the Pareto front drawn (pareto.png)"}});
   return writeReportPage(pathIn(dir, "index.html"), page, error);
 }
 
@@ -141,7 +149,7 @@ bool writeSequencePage(const std::string& dir, const json& report, std::string& 
                 // Browsers give each GIF its own clock and no control over it.
                 "The GIFs play on their own clocks: after a flip or across the split two of them may show "
                 "different frames. strip.png shows the same frames side by side."};
-  if (report["plots"]["status"] != "drawn") page.notes.push_back("no plots: " + report["plots"]["message"].get<std::string>());
+  addPlotsNote(page, report);
   page.data = report;
   page.rowsKey = "filters";
   page.columns = sequenceColumns();

@@ -220,6 +220,7 @@ json reportJson(const Sequence& s, double wallSeconds) {
           {"pixel_filter", c.common.pixelFilter},
           {"derivs", c.common.derivs},
           {"max_aniso", rs.maxAniso},
+          {"ewa_radius", rs.ewaRadius},
           {"lod_bias", rs.lodBias},
           {"affine_uv", rs.affineUv},
           {"flicker_definition", kFlickerDefinition},
@@ -265,21 +266,9 @@ void abandonTracks(Sequence& s) {
 
 // report.json, then the plots drawn from it, then report.json again with what became of them, and
 // index.html (commands/report_pages.h).
-bool writeReportAndPlots(Sequence& s, json report, std::string& error) {
-  std::string reportPath = s.out.staging + "/report.json";
-  if (!writeJsonFile(reportPath, report, error)) return false;
-  PlotResult plots = runPlotScript("sequence", {reportPath, s.out.staging});
-  if (plots.status == PlotStatus::Failed) {
-    error = plots.message;
-    return false;
-  }
-  if (plots.status == PlotStatus::Unavailable) // not an error: every number is in report.json
-    printError("warning: sequence: no plots (error.png, flicker.png): " + plots.message);
-  bool drawn = plots.status == PlotStatus::Ok;
-  report["plots"] = {{"status", drawn ? "drawn" : "skipped"},
-                     {"files", drawn ? json({"error.png", "flicker.png"}) : json::array()},
-                     {"message", plots.message}};
-  return writeJsonFile(reportPath, report, error) && writeSequencePage(s.out.staging, report, error);
+bool writeReportPlotsAndPage(Sequence& s, json report, std::string& error) {
+  return writeReportAndPlots(s.out.staging, "sequence", s.out.staging, {"error.png", "flicker.png"}, report, error) &&
+         writeSequencePage(s.out.staging, report, error);
 }
 
 void printSummary(const Sequence& s) {
@@ -305,7 +294,7 @@ int renderAndWrite(Sequence& s, std::chrono::steady_clock::time_point start, std
                    s.filters.size(), secondsSince(start));
   }
   double wall = secondsSince(start);
-  if (!finishTracks(s, error) || !writeStrip(s, error) || !writeReportAndPlots(s, reportJson(s, wall), error))
+  if (!finishTracks(s, error) || !writeStrip(s, error) || !writeReportPlotsAndPage(s, reportJson(s, wall), error))
     return kExitFailure;
   if (!c.quiet) printSummary(s);
   return kExitOk;

@@ -13,6 +13,7 @@ add_library(texfilter_core STATIC
   reference.cpp
   reference_ewa.cpp
   reference_bicubic.cpp
+  pixel_filter.cpp
   metrics.cpp
   blue_noise.cpp
   accumulate.cpp

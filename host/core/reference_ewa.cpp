@@ -154,12 +154,12 @@ glm::vec4 ewaSampleLevel(const ImageF& level, glm::vec2 uv, const EwaConic& coni
 }
 
 glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
-                    float maxAniso, WrapMode wrap, EwaStats* stats) {
+                    float maxAniso, WrapMode wrap, EwaStats* stats, float radius) {
   assert(!levels.empty());
   uv = referenceReduceUv(uv, wrap);
-  // Convert the derivatives to texels of level 0: the image of the radius-kEwaRadius circle
+  // Convert the derivatives to texels of level 0: the image of the circle of `radius` px
   const glm::vec2 base(levels[0].width, levels[0].height);
-  glm::vec2 jx = duvDx * base * kEwaRadius, jy = duvDy * base * kEwaRadius;
+  glm::vec2 jx = duvDx * (base * radius), jy = duvDy * (base * radius); // as tf_ewa_footprint
   sanitize(jx, jy);
 
   // Compute EWA ellipse axes, clamp ellipse eccentricity
@@ -201,11 +201,12 @@ glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 d
   return color;
 }
 
-EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, float maxAniso) {
+EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, float maxAniso,
+                            float radius) {
   // uv finite and bounded (tf_finite_clamp(uv, 16384))
   for (int k = 0; k < 2; ++k) uv[k] = std::isnan(uv[k]) ? 0.0f : std::clamp(uv[k], -16384.0f, 16384.0f);
   // Convert the derivatives to texels of level 0
-  glm::vec2 jx = duvDx * (base * kEwaRadius), jy = duvDy * (base * kEwaRadius);
+  glm::vec2 jx = duvDx * (base * radius), jy = duvDy * (base * radius);
   sanitize(jx, jy);
 
   // Compute EWA ellipse axes, clamp ellipse eccentricity
@@ -214,9 +215,9 @@ EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::
   // Number of probes from the clamped eccentricity, capped; their level from major / N
   const float ratio = axes.minor > 0.0f ? axes.major / axes.minor : 1.0f;
   const int n = std::clamp(int(std::ceil(ratio - 1e-3f)), 1, kEwaApproxMaxProbes);
-  const float radius = std::max(axes.major / float(n), axes.minor);
+  const float probeRadius = std::max(axes.major / float(n), axes.minor);
   EwaApproxPlan plan;
-  plan.lod = radius > 0.0f ? std::log2(radius) : -16.0f;
+  plan.lod = probeRadius > 0.0f ? std::log2(probeRadius) : -16.0f;
 
   // Probes along the major axis with Gaussian weights
   const glm::vec2 axis = axes.majorDir * axes.major / base; // major semi-axis vector in uv
@@ -231,10 +232,10 @@ EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::
 }
 
 glm::vec4 ewaApproxSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
-                          float maxAniso, WrapMode wrap, EwaStats* stats) {
+                          float maxAniso, WrapMode wrap, EwaStats* stats, float radius) {
   assert(!levels.empty());
   const EwaApproxPlan plan =
-      ewaApproxPlan(glm::vec2(levels[0].width, levels[0].height), uv, duvDx, duvDy, maxAniso);
+      ewaApproxPlan(glm::vec2(levels[0].width, levels[0].height), uv, duvDx, duvDy, maxAniso, radius);
   glm::vec4 sum(0.0f);
   for (const EwaApproxProbe& p : plan.probes) sum += p.weight * referenceTrilinear(levels, p.uv, plan.lod, wrap);
   if (stats) {

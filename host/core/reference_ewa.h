@@ -87,10 +87,11 @@ glm::vec4 ewaSampleLevel(const ImageF& level, glm::vec2 uv, const EwaConic& coni
                          int maxTexels, int* texels = nullptr);
 
 /// The full filter as tf_ewa computes it: axes, clamp, level from the minor axis, the cap, EWA
-/// on the two neighbouring levels blended by the fraction. duvDx / duvDy in uv per pixel.
+/// on the two neighbouring levels blended by the fraction. duvDx / duvDy in uv per pixel; radius:
+/// TF_EWA_RADIUS, the footprint circle's in px (the harness's pc.ewaRadius, core/pixel_filter.h).
 /// Precondition: levels is a non-empty mip chain (level k of size max(1, w >> k) x ...).
 glm::vec4 ewaSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
-                    float maxAniso, WrapMode wrap, EwaStats* stats = nullptr);
+                    float maxAniso, WrapMode wrap, EwaStats* stats = nullptr, float radius = kEwaRadius);
 
 /// One trilinear probe of ewa-approx: where (uv) and how much (weight, not normalised).
 struct EwaApproxProbe {
@@ -108,14 +109,15 @@ struct EwaApproxPlan {
 };
 
 /// The probes of tf_ewa_approx for a texture of level-0 size `base` (texels): axes of the
-/// footprint of the radius-kEwaRadius circle, eccentricity clamped at maxAniso,
+/// footprint of the circle of `radius` px (TF_EWA_RADIUS), eccentricity clamped at maxAniso,
 /// N = clamp(ceil(major / minor - 1e-3), 1, kEwaApproxMaxProbes), lod = log2(max(major / N,
 /// minor)) (-16 for a zero footprint), probe k at uv + s_k * major axis (uv), s_k = (2k + 1 - N) / N,
 /// weight exp(-kEwaApproxAlpha s_k^2). duvDx / duvDy in uv per pixel.
-EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, float maxAniso);
+EwaApproxPlan ewaApproxPlan(glm::vec2 base, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy, float maxAniso,
+                            float radius = kEwaRadius);
 
 /// tf_ewa_approx with each probe a trilinear lookup at the plan's lod (referenceTrilinear: the
 /// exact blend fraction and coordinates; a sampler may round both, see the reference checks).
 /// Precondition: levels is a non-empty mip chain.
 glm::vec4 ewaApproxSample(const std::vector<ImageF>& levels, glm::vec2 uv, glm::vec2 duvDx, glm::vec2 duvDy,
-                          float maxAniso, WrapMode wrap, EwaStats* stats = nullptr);
+                          float maxAniso, WrapMode wrap, EwaStats* stats = nullptr, float radius = kEwaRadius);

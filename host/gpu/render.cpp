@@ -179,6 +179,7 @@ static PushConstants pushConstants(const Renderer& r, const FilterInfo& filter, 
   pc.affineUv = s.affineUv ? 1 : 0;
   pc.costFilter = s.costOf >= 0 ? s.costOf : filter.costOf;
   pc.frame = s.frame;
+  pc.ewaRadius = s.ewaRadius;
   return pc;
 }
 
@@ -302,9 +303,10 @@ static void copyReadback(const Renderer& r, RenderOutput& output) {
 static bool checkFilterSupported(const Renderer& r, const FilterInfo& filter, const RenderSettings& settings,
                                  std::string& error) {
   // NaN would pass the range checks of the callers' options and reach the shaders.
-  if (!std::isfinite(settings.lodBias) || !std::isfinite(settings.maxAniso) || !(settings.maxAniso >= 1.0f)) {
+  if (!std::isfinite(settings.lodBias) || !std::isfinite(settings.maxAniso) || !(settings.maxAniso >= 1.0f) ||
+      !std::isfinite(settings.ewaRadius) || !(settings.ewaRadius > 0.0f)) {
     error = "lod bias " + std::to_string(settings.lodBias) + " / max aniso " + std::to_string(settings.maxAniso) +
-            ": must be finite, and max aniso >= 1";
+            " / ewa radius " + std::to_string(settings.ewaRadius) + ": must be finite, max aniso >= 1, ewa radius > 0";
     return false;
   }
   if (filter.manual && settings.derivMode == tf::kDerivsCoarse && !r.device->quadDerivatives) {

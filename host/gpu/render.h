@@ -18,6 +18,8 @@
 struct RenderSettings {
   float lodBias = 0.0f;     // --lod-bias: sampler mipLodBias for hw-*, added to D for manual filters
   float maxAniso = 16.0f;   // --max-aniso: eccentricity clamp of ewa / ewa-approx
+  float ewaRadius = 0.70f;  // ewa / ewa-approx / stf-ewa footprint radius in px (TF_EWA_RADIUS; the
+                            // commands take --ewa-radius or ewaRadiusForPixelFilter, core/pixel_filter.h)
   int derivMode = 0;        // kDerivsFine or kDerivsCoarse (--derivs)
   int spp = 16;             // supersample: spp x spp samples per pixel (--spp)
   int pixelFilter = 0;      // supersample: kPixelFilterBox or kPixelFilterGaussian (--pixel-filter)

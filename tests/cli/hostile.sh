@@ -112,6 +112,10 @@ expect 2 "--max-aniso: nan: expected a finite number" \
   render --scene "$src/scenes/magnify.toml" --filter hw-nearest --max-aniso nan --out "$work/x.png"
 expect 2 "--max-aniso: inf: expected a finite number" \
   compare --scene "$src/scenes/magnify.toml" --max-aniso inf --out "$work/cmp-nan"
+expect 2 "--ewa-radius: nan: expected a finite number" \
+  render --scene "$src/scenes/magnify.toml" --filter ewa --ewa-radius nan --out "$work/x.png"
+expect 2 "--ewa-radius: -1: expected a finite number in \[0.05" \
+  compare --scene "$src/scenes/magnify.toml" --filters ewa --ewa-radius -1 --out "$work/cmp-nan"
 expect 2 "--ema: nan: expected a finite number" \
   render --scene "$src/scenes/magnify.toml" --filter stf-bilinear --accumulate 2 --ema nan --out "$work/x.png"
 expect 2 "unknown command 'rendr' \(commands: .*render.*compare" rendr --scene x

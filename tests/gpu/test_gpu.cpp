@@ -17,6 +17,7 @@
 #include "core/textures.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -424,6 +425,68 @@ TEST(Cli, CompareIntoInvalidOutGivesExit2AndNothingHalfWritten) {
   }
   fs::permissions(ro, fs::perms::owner_all);
   fs::remove_all(ro);
+}
+
+nlohmann::json readReport(const fs::path& dir) {
+  std::ifstream in(dir / "report.json");
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+// compare draws pareto.png from its report.json (tools/plot.py compare) and lists it in the report
+// and on index.html; report.json marks which filters are manual. Without matplotlib: a warning,
+// no picture, exit 0, the numbers still there.
+TEST(Cli, ComparePlotsTheParetoFront) {
+  fs::path dir = outPath("pareto");
+  fs::remove_all(dir);
+  std::string args = "compare --scene '" + sourcePath("scenes/plane.toml") +
+                     "' --width 64 --height 36 --spp 2 --filters hw-nearest,hw-trilinear,trilinear,ewa --quiet --out '";
+  Command c = runCli(args + dir.string() + "'");
+  ASSERT_EQ(c.code, 0) << c.output;
+  ImageF pareto;
+  std::string error;
+  ASSERT_TRUE(readImage(pareto, (dir / "pareto.png").string(), error)) << error;
+  float lo = 1.0f, hi = 0.0f;
+  for (const glm::vec4& p : pareto.pixels) lo = std::min(lo, p.r), hi = std::max(hi, p.r);
+  EXPECT_EQ(pareto.width, 1000); // plot.py: 10 x 6 inches at 100 dpi
+  EXPECT_GT(hi - lo, 0.5f) << "pareto.png is blank";
+  nlohmann::json report = readReport(dir);
+  ASSERT_FALSE(report.is_discarded());
+  EXPECT_EQ(report["plots"]["status"], "drawn");
+  EXPECT_EQ(report["plots"]["files"], nlohmann::json({"pareto.png"}));
+  for (const nlohmann::json& f : report["filters"])
+    EXPECT_EQ(f["manual"].get<bool>(), f["name"].get<std::string>().rfind("hw-", 0) != 0) << f["name"];
+  std::ifstream pageFile(dir / "index.html");
+  std::string page((std::istreambuf_iterator<char>(pageFile)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("pareto.png"), std::string::npos) << "index.html does not show pareto.png";
+
+  fs::path fake = fs::path(outPath("no-matplotlib-compare")) / "matplotlib";
+  fs::create_directories(fake);
+  std::ofstream(fake / "__init__.py") << "raise ImportError('matplotlib made unimportable by the test')\n";
+  fs::path bare = outPath("pareto-no-matplotlib");
+  fs::remove_all(bare);
+  c = runTexfilter(args + bare.string() + "'", outPath("cli-output.txt"), "PYTHONPATH='" + fake.parent_path().string() + "'");
+  ASSERT_EQ(c.code, 0) << c.output;
+  EXPECT_NE(c.output.find("python3-matplotlib"), std::string::npos) << c.output;
+  EXPECT_FALSE(fs::exists(bare / "pareto.png"));
+  EXPECT_EQ(readReport(bare)["plots"]["status"], "skipped");
+  EXPECT_TRUE(fs::is_regular_file(bare / "sheet.png"));
+}
+
+// EWA's radius follows --pixel-filter (core/pixel_filter.h) unless --ewa-radius overrides it, and
+// report.json says which one ran.
+TEST(Cli, EwaRadiusFollowsThePixelFilter) {
+  auto radius = [](const std::string& options) {
+    fs::path dir = outPath("ewa-radius");
+    fs::remove_all(dir);
+    Command c = runCli("compare --scene '" + sourcePath("scenes/plane.toml") + "' --width 32 --height 18 --spp 1 --filters ewa --quiet " +
+                       options + " --out '" + dir.string() + "'");
+    EXPECT_EQ(c.code, 0) << c.output;
+    nlohmann::json report = readReport(dir);
+    return report.is_discarded() ? -1.0 : report["ewa_radius"].get<double>();
+  };
+  EXPECT_FLOAT_EQ(float(radius("")), 0.70f);
+  EXPECT_FLOAT_EQ(float(radius("--pixel-filter gaussian")), 1.13f);
+  EXPECT_FLOAT_EQ(float(radius("--pixel-filter gaussian --ewa-radius 0.9")), 0.9f);
 }
 
 Device* gpuTestDevice() { return gDevice; }

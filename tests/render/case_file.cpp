@@ -1,6 +1,7 @@
 // case_file.cpp — see case_file.h.
 #include "case_file.h"
 
+#include "core/pixel_filter.h"
 #include "gpu/filters.h"
 #include "shared.h"
 
@@ -28,6 +29,12 @@ bool parseSettings(RenderSettings& s, const toml::table& t, const fs::path& file
     } else if (k == "lod_bias") s.lodBias = float(node.value_or(0.0));
     else if (k == "max_aniso") s.maxAniso = float(node.value_or(16.0));
     else if (k == "spp") s.spp = int(node.value_or(int64_t(16)));
+    else if (k == "pixel_filter") { // the truth's, and EWA's radius matched to it as the commands do
+      std::string v = node.value_or(std::string());
+      if (v != "box" && v != "gaussian") return caseError(error, file, node, "pixel_filter: expected \"box\" or \"gaussian\"");
+      s.pixelFilter = v == "gaussian" ? tf::kPixelFilterGaussian : tf::kPixelFilterBox;
+      s.ewaRadius = ewaRadiusForPixelFilter(s.pixelFilter);
+    }
     else if (k == "emulate_lavapipe") {
       s.emulation &= ~tf::kEmulateLavapipe;
       if (node.value_or(false)) s.emulation |= tf::kEmulateLavapipe;

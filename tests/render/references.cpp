@@ -116,7 +116,7 @@ ReferenceResult ewaRef(const ReferenceTexture& t, const RenderSettings& s, const
   for (int m = 0; m < 4; ++m) { // EWA is smooth in uv but for texels crossing the ellipse: the corners
     glm::dvec2 sign((m & 1) ? 1.0 : -1.0, (m & 2) ? 1.0 : -1.0);
     glm::vec2 uv = glm::vec2(glm::dvec2(in.uv) + sign * in.uvError);
-    include(r, ewaSample(t.levels, uv, in.duvDx * scale, in.duvDy * scale, s.maxAniso, t.wrap, &stats), m == 0);
+    include(r, ewaSample(t.levels, uv, in.duvDx * scale, in.duvDy * scale, s.maxAniso, t.wrap, &stats, s.ewaRadius), m == 0);
   }
   return withLod(r, stats.lod);
 }
@@ -124,7 +124,7 @@ ReferenceResult ewaRef(const ReferenceTexture& t, const RenderSettings& s, const
 ReferenceResult ewaApproxRef(const ReferenceTexture& t, const RenderSettings& s, const DeviceLimits& limits,
                              const ReferenceInput& in) {
   float scale = std::exp2(s.lodBias);
-  EwaApproxPlan plan = ewaApproxPlan(levelSize(t), in.uv, in.duvDx * scale, in.duvDy * scale, s.maxAniso);
+  EwaApproxPlan plan = ewaApproxPlan(levelSize(t), in.uv, in.duvDx * scale, in.duvDy * scale, s.maxAniso, s.ewaRadius);
   ReferenceResult r; // the weights are exact: the probes' ranges add up
   for (const EwaApproxProbe& p : plan.probes) {
     ReferenceResult probe = samplerTrilinear(t, limits, in, p.uv, plan.lod);

@@ -378,9 +378,14 @@ bool validateChecks(const CaseSpec& spec, std::string& error) {
               "' (filters with one: " + referenceFilterNames() + ")";
       return false;
     }
-    if (spec.settings.emulation != 0 || spec.settings.affineUv || spec.settings.pixelFilter != 0) {
+    if (spec.settings.emulation != 0 || spec.settings.affineUv) {
       error = file + ":" + std::to_string(c.line) + ": " + c.kind +
               ": the CPU references model the exact filters: no emulate_lavapipe, mip_fraction_bits or affine";
+      return false;
+    }
+    // The CPU truth is the box's; a reference check reads no truth (pixel_filter only sets EWA's radius).
+    if (c.kind == "truth" && spec.settings.pixelFilter != 0) {
+      error = file + ":" + std::to_string(c.line) + ": truth: the CPU truth models the box pixel filter only";
       return false;
     }
   }
