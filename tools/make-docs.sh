@@ -20,6 +20,15 @@ python3 tools/headless.py screenshot "$work/plane/index.html#hw-trilinear" docs/
 $tf compare --scene scenes/plane.toml --out "$work/plane-key" --filters hw-nearest,hw-trilinear,hw-aniso16,trilinear,ripmap,ewa,ewa-approx --quiet
 oiiotool "$work/plane-key/sheet.png" --fit 900x0 -o docs/plane-sheet.png
 
+# Error against cost (compare's pareto.png) on plane and tunnel, and plane's ranking under both
+# truths (the Gaussian truth's EWA radius follows it: docs/filters.md).
+oiiotool "$work/plane/pareto.png" --fit 800x0 -o docs/plane-pareto.png
+$tf compare --scene scenes/tunnel.toml --out "$work/tunnel" --filters all --quiet
+oiiotool "$work/tunnel/pareto.png" --fit 800x0 -o docs/tunnel-pareto.png
+$tf compare --scene scenes/plane.toml --out "$work/plane-gaussian" --filters all --pixel-filter gaussian --quiet
+python3 tools/results-table.py --ranking "$work/plane/report.json" "$work/plane-gaussian/report.json" |
+  python3 tools/mdblock.py README.md ranking
+
 # D toward the horizon, and the anisotropy ratio.
 oiiotool "$work/plane/debug-lod.png" "$work/plane/debug-aniso.png" --mosaic 2x1 --fit 900x0 -o docs/plane-debug.png
 

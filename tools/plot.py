@@ -199,22 +199,30 @@ def compare_points(report):
 
 
 # Label offsets in points, tried in turn so that neighbouring labels do not sit on each other.
-LABEL_OFFSETS = [(5, 3), (5, -9), (-5, 3), (-5, -9), (5, 10), (-5, 10), (5, -16), (-5, -16)]
+LABEL_OFFSETS = [(5, 3), (5, -9), (-5, 3), (-5, -9), (5, 10), (-5, 10), (5, -16), (-5, -16),
+                 (5, 17), (-5, 17), (5, -23), (-5, -23)]
 
 
 def label_points(ax, points, color_of):
-    """Names beside the points; each label takes the first offset whose box overlaps no label
-    placed before (else the first offset)."""
+    """Names beside the points; each label takes the first offset whose box overlaps no point and
+    no label placed before (else the last offset)."""
     fig = ax.figure
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
-    placed = []
+    from matplotlib.transforms import Bbox  # matplotlib is loaded by now (load_pyplot)
+    placed = [Bbox.from_bounds(x - 4, y - 4, 8, 8)
+              for x, y in ax.transData.transform([(p[0], p[1]) for p in points])] if points else []
+    if ax.get_legend():
+        placed.append(ax.get_legend().get_window_extent(renderer))
+    middle = ax.transAxes.transform((0.5, 0.5))[0]
     for ms, rmse, name, manual in sorted(points, key=lambda p: (p[1], p[0])):
-        for i, (dx, dy) in enumerate(LABEL_OFFSETS):
+        right_half = ax.transData.transform((ms, rmse))[0] > middle
+        offsets = sorted(LABEL_OFFSETS, key=lambda o: (o[0] > 0) == right_half)  # toward the middle first
+        for i, (dx, dy) in enumerate(offsets):
             text = ax.annotate(name, (ms, rmse), xytext=(dx, dy), textcoords="offset points", fontsize=7,
                                color=color_of[manual], ha="left" if dx > 0 else "right")
             box = text.get_window_extent(renderer).expanded(1.05, 1.1)
-            if not any(box.overlaps(other) for other in placed) or i == len(LABEL_OFFSETS) - 1:
+            if not any(box.overlaps(other) for other in placed) or i == len(offsets) - 1:
                 placed.append(box)
                 break
             text.remove()
@@ -245,8 +253,9 @@ def plot_compare_pareto(plt, report, path):
     ax.set_xlabel("GPU ms per frame (log scale)")
     ax.set_ylabel("RMSE vs truth (linear RGB)")
     ax.set_ylim(bottom=0.0)
+    ax.margins(x=0.08)  # room for the labels of the first and last points
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize="small", loc="upper right")
+    ax.legend(fontsize="small", loc="best")  # where the fewest points are; the labels avoid it
     ax.set_title("error against cost: %s, %dx%d, truth %dx%d spp, %s pixel filter, EWA radius %g px (%s)" % (
         report["scene"], report["width"], report["height"], report["spp"], report["spp"], report["pixel_filter"],
         report["ewa_radius"], report["device"].split(" / ")[0]), fontsize="small")

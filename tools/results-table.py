@@ -108,7 +108,7 @@ def ranking_table(reports):
         columns.append([(f"**{name}**" if name in front else name, f"{rmse:.4f}", f"{ms:.2f}")
                         for ms, rmse, name, _ in sorted(points, key=lambda p: (p[1], p[0]))])
     heads = ["rank"] + [h for r in reports for h in
-                        (f"{get(r, 'scene')}, {get(r, 'pixel_filter')} truth (EWA radius {get(r, 'ewa_radius')} px)",
+                        (f"{get(r, 'scene')}, {get(r, 'pixel_filter')} truth (EWA radius {fmt(get(r, 'ewa_radius'), '.2f')} px)",
                          "RMSE", "GPU ms")]
     rows = ["| " + " | ".join(heads) + " |", "| ---: " + "| --- | ---: | ---: " * len(reports) + "|"]
     for i in range(max((len(c) for c in columns), default=0)):

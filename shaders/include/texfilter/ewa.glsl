@@ -25,13 +25,11 @@
 //
 // options (#define before the first texfilter #include):
 //   TF_EWA_ALPHA = 2.0                  Gaussian falloff: weight = exp(-alpha r^2)
-//   TF_EWA_RADIUS = 0.70                pixel radius R whose image is the ellipse. The rule:
-//        match the second moment of the pixel filter. exp(-alpha r^2) cut at r = 1 is, in
-//        pixels, a Gaussian of sigma R / 2 cut at 2 sigma, per-axis variance
-//        (R / 2)^2 (1 - 2 e^-2 / (1 - e^-2)) = 0.1717 R^2 px^2 (alpha 2); R = sqrt(v / 0.1717)
-//        for a pixel filter of per-axis variance v, rounded to 0.01 px: a one-pixel box
-//        (v = 1/12) 0.70; a Gaussian of sigma 0.5 px cut at 1.5 px (v = 0.2201) 1.13.
-//        Heckbert's 1.0 blurs more than the box. May be a run-time float expression.
+//   TF_EWA_RADIUS = 0.70                pixel radius R whose image is the ellipse, matched to
+//        the pixel filter's second moment: the prefilter (a Gaussian of sigma R / 2 cut at
+//        2 sigma) has the per-axis variance (R / 2)^2 (1 - 2 e^-2 / (1 - e^-2)) = 0.1717 R^2, so
+//        R = sqrt(v / 0.1717) rounded to 0.01 px: 0.70 for a one-pixel box (v = 1/12), 1.13 for
+//        a Gaussian of sigma 0.5 px cut at 1.5 px (v = 0.2201); may be a run-time expression
 //   TF_EWA_USE_TABLE (flag)             weights from a 33-entry table instead of exp()
 //   TF_EWA_MAX_TEXELS = 512             hard cap on texels tf_ewa reads, both levels together
 //   TF_EWA_LAVAPIPE_MAX_TEXELS = 16384  hard cap on texels tf_ewa_lavapipe visits (>= 4)
