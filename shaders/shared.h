@@ -74,8 +74,8 @@ TF_FUNCTION uint tf_truthHash(uint v) {
 }
 
 // The support's half-width in pixels: the pixel's square for the box, radius 1.5 px for the Gaussian.
-TF_CONST_FLOAT kGaussianSigma = 0.5f;
-TF_CONST_FLOAT kGaussianRadius = 1.5f;
+TF_CONST_FLOAT kGaussianSigma = 0.5f;  // px: the Gaussian pixel filter's sigma (core/pixel_filter.h derives EWA's radius)
+TF_CONST_FLOAT kGaussianRadius = 1.5f; // px: where it is cut (its value there subtracted)
 TF_FUNCTION float tf_truthRadius(int pixelFilter) {
   return pixelFilter == kPixelFilterGaussian ? kGaussianRadius : 0.5f;
 }
@@ -148,6 +148,8 @@ layout(push_constant) uniform PushConstants {
   int affineUv;       // 1: interpolate uv affinely in screen space (noperspective) to show the error
   int costFilter;     // debug-cost: which filter's cost is shown (a kFilter* id)
   int frame;          // stochastic filters: the frame index (--frame; accumulation counts up)
+  float ewaRadius;    // ewa, ewa-approx, stf-ewa: TF_EWA_RADIUS, the footprint circle's radius in px
+                      // (--ewa-radius; by default matched to --pixel-filter: core/pixel_filter.h)
 #ifdef __cplusplus
 };
 static_assert(sizeof(PushConstants) <= 128, "push constants must fit the guaranteed 128 bytes");

@@ -14,6 +14,7 @@ add_library(texfilter_core STATIC
   reference_ewa.cpp
   reference_bicubic.cpp
   reference_sat.cpp
+  pixel_filter.cpp
   metrics.cpp
   blue_noise.cpp
   accumulate.cpp
