@@ -250,42 +250,11 @@ bool readTextureName(ParseContext& ctx, const toml::node& node, const std::strin
                                         (names.empty() ? std::string("none") : names) + ")");
 }
 
-bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& mesh, Scene& scene) {
-  std::string name = "[[mesh]] #" + std::to_string(index + 1);
-  const toml::table* t = node.as_table();
-  if (!t)
-    return fail(ctx, lineOf(node, 1), name + ": expected a table, got " + typeName(node));
-  int tableLine = lineOf(*t, 1);
-  const toml::node* kindNode = t->get("kind");
-  if (!kindNode)
-    return fail(ctx, tableLine, name + ": missing required key kind (\"plane\" | \"quad\" | \"cylinder\" | \"file\")");
-  int kind = 0;
-  if (!readEnum(ctx, *kindNode, name + " kind", {"plane", "quad", "cylinder", "file"}, kind))
-    return false;
-  mesh.kind = MeshKind(kind);
-  std::string prefix = name + " (" + showValue(*kindNode) + ")";
-  bool keysOk =
-      mesh.kind == MeshKind::Plane ? checkKeys(ctx, *t, prefix, {"kind", "size", "repeat", "rotate_deg", "texture"})
-      : mesh.kind == MeshKind::Quad
-          ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "center", "extent", "axis_u", "axis_v", "texture"})
-      : mesh.kind == MeshKind::Cylinder
-          ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "radius", "length", "start", "segments", "texture"})
-          : checkKeys(ctx, *t, prefix, TF_FILE_MESH_KEYS);
-  if (!keysOk)
-    return false;
-  // The mesh's texture: texture = "name", else (primitives) the scene's first texture; a file
-  // mesh without it draws each material with the material's own texture.
-  int texture = -1;
-  if (auto n = t->get("texture"); n && !readTextureName(ctx, *n, name + " texture", scene, texture))
-    return false;
-  if (auto n = t->get("repeat"); n && !readRepeat(ctx, *n, name + " repeat", mesh.repeat))
-    return false;
-  if (mesh.kind == MeshKind::File)
-    return parseFileMesh(ctx, *t, name, texture, mesh, scene);
-  if (texture < 0 && scene.textures.empty())
-    return fail(ctx, tableLine, prefix + ": has no texture: add a [texture] table (or [[texture]] tables and "
-                                         "texture = \"name\")");
-  mesh.texture = std::max(texture, 0);
+// The keys of a plane, quad or cylinder (checkKeys has refused the others' keys), and the check
+// that its geometry stays within what float holds for the rasteriser.
+bool parsePrimitiveKeys(ParseContext& ctx, const toml::table& table, const std::string& name, const std::string& prefix,
+                        int tableLine, MeshDesc& mesh) {
+  const toml::table* t = &table;
   auto key = [&](const char* k) { return name + " " + k; };
 
   if (auto n = t->get("size");
@@ -339,6 +308,45 @@ bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& m
   if (!(reach <= double(kMaxCoordinate)))
     return fail(ctx, tableLine, prefix + ": " + tooFarMessage(reach));
   return true;
+}
+
+bool parseMesh(ParseContext& ctx, const toml::node& node, int index, MeshDesc& mesh, Scene& scene) {
+  std::string name = "[[mesh]] #" + std::to_string(index + 1);
+  const toml::table* t = node.as_table();
+  if (!t)
+    return fail(ctx, lineOf(node, 1), name + ": expected a table, got " + typeName(node));
+  int tableLine = lineOf(*t, 1);
+  const toml::node* kindNode = t->get("kind");
+  if (!kindNode)
+    return fail(ctx, tableLine, name + ": missing required key kind (\"plane\" | \"quad\" | \"cylinder\" | \"file\")");
+  int kind = 0;
+  if (!readEnum(ctx, *kindNode, name + " kind", {"plane", "quad", "cylinder", "file"}, kind))
+    return false;
+  mesh.kind = MeshKind(kind);
+  std::string prefix = name + " (" + showValue(*kindNode) + ")";
+  bool keysOk =
+      mesh.kind == MeshKind::Plane ? checkKeys(ctx, *t, prefix, {"kind", "size", "repeat", "rotate_deg", "texture"})
+      : mesh.kind == MeshKind::Quad
+          ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "center", "extent", "axis_u", "axis_v", "texture"})
+      : mesh.kind == MeshKind::Cylinder
+          ? checkKeys(ctx, *t, prefix, {"kind", "repeat", "radius", "length", "start", "segments", "texture"})
+          : checkKeys(ctx, *t, prefix, TF_FILE_MESH_KEYS);
+  if (!keysOk)
+    return false;
+  // The mesh's texture: texture = "name", else (primitives) the scene's first texture; a file
+  // mesh without it draws each material with the material's own texture.
+  int texture = -1;
+  if (auto n = t->get("texture"); n && !readTextureName(ctx, *n, name + " texture", scene, texture))
+    return false;
+  if (auto n = t->get("repeat"); n && !readRepeat(ctx, *n, name + " repeat", mesh.repeat))
+    return false;
+  if (mesh.kind == MeshKind::File)
+    return parseFileMesh(ctx, *t, name, texture, mesh, scene);
+  if (texture < 0 && scene.textures.empty())
+    return fail(ctx, tableLine, prefix + ": has no texture: add a [texture] table (or [[texture]] tables and "
+                                         "texture = \"name\")");
+  mesh.texture = std::max(texture, 0);
+  return parsePrimitiveKeys(ctx, *t, name, prefix, tableLine, mesh);
 }
 
 bool parseDocument(ParseContext& ctx, const toml::table& doc, Scene& scene) {
