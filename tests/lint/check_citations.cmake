@@ -64,8 +64,14 @@ endfunction()
 
 if(SELF_TEST_DIR)
   # One file per kind of citation, each must be found; then a clean tree must pass.
-  set(samples "see ../shared/${design_doc}.md" "targets of issue 3" "Issue 4: ewa" "issues 4 and 5"
-              "fixed in #12." "(#7)")
+  # Assembled like the patterns, so that this file cites nothing itself: "issue" + " 3", "#" + "12".
+  set(word "iss")
+  string(APPEND word "ue")
+  set(capital "Iss")
+  string(APPEND capital "ue")
+  set(hash "#")
+  set(samples "see ../shared/${design_doc}.md" "targets of ${word} 3" "${capital} 4: ewa" "${word}s 4 and 5"
+              "fixed in ${hash}12." "(${hash}7)")
   set(index 0)
   foreach(sample IN LISTS samples)
     math(EXPR index "${index} + 1")
