@@ -157,3 +157,30 @@ int runGuarded(const std::function<int()>& body) {
   }
   return code;
 }
+
+int openRendererWithOutput(RenderSession& session, StagedFolder& out, const std::string& outDir, CommonOptions& options,
+                           const std::string& deviceName, RendererRequest request, std::string& error) {
+  std::function<int(DeviceOptions&)> before = request.beforeDevice;
+  request.beforeDevice = [&](DeviceOptions& device) { // the output folder once the scene is known good
+    if (before) {
+      if (int code = before(device); code != kExitOk) return code;
+    }
+    if (beginStagedFolder(out, outDir, error)) return int(kExitOk);
+    printError("--out " + error);
+    return int(kExitBadInput);
+  };
+  int code = openRenderer(session, options, deviceName, request);
+  if (code != kExitOk) discardStagedFolder(out);
+  return code;
+}
+
+int finishOutput(StagedFolder& out, int code, std::string& error) {
+  if (code == kExitOk && !publishStagedFolder(out, error))
+    code = out.blocked ? kExitBadInput : kExitFailure; // something of the user's in the way is bad input
+  if (code != kExitOk) {
+    nameTargetInError(out, error); // before the staging folder is gone
+    printError(error);
+    discardStagedFolder(out);
+  }
+  return code;
+}

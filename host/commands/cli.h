@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/errors.h"
+#include "core/files.h"
 #include "core/scene.h"
 #include "gpu/device.h"
 #include "gpu/render.h"
@@ -55,6 +56,18 @@ struct RendererRequest {
 /// each error; on failure closes what it opened and returns the exit code, else kExitOk.
 int openRenderer(RenderSession& session, CommonOptions& options, const std::string& deviceName,
                  const RendererRequest& request = {});
+
+/// openRenderer for a command that writes an output folder (compare, sequence, converge): `out`
+/// is begun at outDir once the scene is known good (after request.beforeDevice, if set), so a
+/// failure before any work leaves no folder behind; it is discarded when the renderer cannot open.
+int openRendererWithOutput(RenderSession& session, StagedFolder& out, const std::string& outDir, CommonOptions& options,
+                           const std::string& deviceName, RendererRequest request, std::string& error);
+
+/// The end of such a command: after success (code kExitOk) the folder is published, and a publish
+/// that fails gives kExitBadInput when something of the user's is in the way, else kExitFailure;
+/// after a failure the error is printed, naming the file where the user will look, and the folder
+/// discarded. Returns the command's exit code.
+int finishOutput(StagedFolder& out, int code, std::string& error);
 
 /// Destroys the renderer and the device; returns exitCode, or kExitFailure for a command that
 /// succeeded but raised validation messages.

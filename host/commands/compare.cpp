@@ -218,49 +218,33 @@ int runCompare(CompareCommand& c, const std::string& deviceName) {
   std::erase_if(filters, [](const FilterInfo* f) { return f->family == FilterFamily::Supersample; });
   // Nothing appears in DIR until everything is written; a failure (or an exception) discards it all.
   StagedFolder out;
-  RendererRequest request;
-  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
-    if (beginStagedFolder(out, c.outDir, error)) return int(kExitOk);
-    printError("--out " + error);
-    return int(kExitBadInput);
-  };
   RenderSession session;
-  int code = openRenderer(session, c.common, deviceName, request);
-  if (code != kExitOk) {
-    discardStagedFolder(out);
-    return code;
-  }
-  auto fail = [&](int failure) {
-    nameTargetInError(out, error); // before the staging folder is gone
-    discardStagedFolder(out);
-    printError(error);
-    return failure;
-  };
+  int code = openRendererWithOutput(session, out, c.outDir, c.common, deviceName, {}, error);
+  if (code != kExitOk) return code;
   Renderer& renderer = session.renderer;
 
   RenderOutput reference;
   std::vector<FilterResult> results;
   if (!renderOne(renderer, *findFilter("supersample"), c.common.settings, 1, reference, error)) {
-    code = fail(kExitBadInput);
+    code = kExitBadInput;
   } else if (int bad = checkRenderOutput(reference, session.scene, error); bad != kExitOk) {
-    code = fail(bad);
+    code = bad;
   } else {
     progress(c, 1, filters.size() + 1, "supersample", reference.gpuMs,
              secondsSince(start));
-    if (!renderAll(renderer, c, filters, reference, results, start, error)) code = fail(kExitBadInput);
+    if (!renderAll(renderer, c, filters, reference, results, start, error)) code = kExitBadInput;
   }
+  double wall = secondsSince(start);
   if (code == kExitOk) {
-    double wall = secondsSince(start);
     json report = reportJson(session.scene, renderer, c, results, reference.gpuMs, wall);
     if (!writeOutputs(out.staging, reference, results, error) ||
         !writeReportAndPlots(out.staging, "compare", out.staging, {"pareto.png"}, report, error) ||
-        !writeComparePage(out.staging, report, error) ||
-        !publishStagedFolder(out, error))
-      code = fail(out.blocked ? kExitBadInput : kExitFailure); // a folder in the way is the user's to move
-    else if (!c.quiet)
-      std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",
-                   c.outDir.c_str(), results.size(), wall,
-                   secondsSince(start));
+        !writeComparePage(out.staging, report, error))
+      code = kExitFailure;
   }
+  code = finishOutput(out, code, error);
+  if (code == kExitOk && !c.quiet)
+    std::fprintf(stderr, "compare: wrote %s (%zu filters, %.1f s to render and measure, %.1f s in all)\n",
+                 c.outDir.c_str(), results.size(), wall, secondsSince(start));
   return closeRenderer(session, code);
 }

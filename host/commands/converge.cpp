@@ -138,25 +138,11 @@ int runConverge(ConvergeCommand& c, const std::string& deviceName) {
   RendererRequest request;
   request.withRipmap = readsRipmap(*findFilter(filter->twin)); // ewa's twin reads it
   request.withSat = false;                                     // no stochastic filter nor twin reads it
-  request.beforeDevice = [&](DeviceOptions&) { // the output folder once the scene is known good
-    if (beginStagedFolder(out, c.outDir, error)) return int(kExitOk);
-    printError("--out " + error);
-    return int(kExitBadInput);
-  };
   RenderSession session;
-  int code = openRenderer(session, c.common, deviceName, request);
-  if (code != kExitOk) {
-    discardStagedFolder(out);
-    return code;
-  }
-  code = renderAndWrite(session, c, *filter, out, start, error);
-  if (code == kExitOk && !publishStagedFolder(out, error))
-    code = out.blocked ? kExitBadInput : kExitFailure; // something of the user's in the way is bad input
-  if (code != kExitOk) {
-    nameTargetInError(out, error); // before the staging folder is gone
-    printError(error);
-    discardStagedFolder(out);
-  } else if (!c.quiet) {
+  int code = openRendererWithOutput(session, out, c.outDir, c.common, deviceName, request, error);
+  if (code != kExitOk) return code;
+  code = finishOutput(out, renderAndWrite(session, c, *filter, out, start, error), error);
+  if (code == kExitOk && !c.quiet) {
     std::fprintf(stderr, "converge: wrote %s (%.1f s)\n", c.outDir.c_str(), secondsSince(start));
   }
   return closeRenderer(session, code);

@@ -316,32 +316,19 @@ int runSequence(SequenceCommand& c, const std::string& deviceName) {
   // Only the aniso family reads the ripmap atlas (4x the base level's memory): build it for them.
   request.withRipmap = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return readsRipmap(*f); });
   request.withSat = std::any_of(filters.begin(), filters.end(), [](const FilterInfo* f) { return readsSat(*f); });
-  request.beforeDevice = [&](DeviceOptions&) { // the frame count and the output folder, once the scene is known good
-    if (!resolveFrames(s, error)) {
-      printError(error);
-      return int(kExitBadInput);
-    }
-    if (beginStagedFolder(s.out, c.outDir, error)) return int(kExitOk);
-    printError("--out " + error);
+  request.beforeDevice = [&](DeviceOptions&) { // the frame count, once the scene is known good
+    if (resolveFrames(s, error)) return int(kExitOk);
+    printError(error);
     return int(kExitBadInput);
   };
-  int code = openRenderer(s.session, c.common, deviceName, request);
-  if (code != kExitOk) {
-    discardStagedFolder(s.out);
-    return code;
-  }
+  int code = openRendererWithOutput(s.session, s.out, c.outDir, c.common, deviceName, request, error);
+  if (code != kExitOk) return code;
   for (const FilterInfo* f : filters) s.filters.push_back(Track{f});
   code = renderAndWrite(s, start, error);
-  if (code == kExitOk && !publishStagedFolder(s.out, error))
-    code = s.out.blocked ? kExitBadInput : kExitFailure; // something of the user's in the way is bad input
+  if (code != kExitOk) abandonTracks(s); // the GIF writers let go of their files before the folder goes
+  code = finishOutput(s.out, code, error);
   if (code == kExitOk && !c.quiet)
     std::fprintf(stderr, "sequence: wrote %s (%d frames, %zu filters, %.1f s)\n", c.outDir.c_str(), s.frames,
                  s.filters.size(), secondsSince(start));
-  if (code != kExitOk) {
-    nameTargetInError(s.out, error); // before the staging folder is gone
-    printError(error);
-    abandonTracks(s);
-    discardStagedFolder(s.out);
-  }
   return closeRenderer(s.session, code);
 }
