@@ -14,13 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readAll(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
 // Every entry of a folder, names sorted (hidden ones too: temporaries and staging folders).
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
@@ -67,7 +60,7 @@ TEST(Files, WriteFileAtomicReplacesWholeOrLeavesNothing) {
   std::string error;
   ASSERT_TRUE(writeFileAtomic(path.string(), std::string("old"), error)) << error;
   ASSERT_TRUE(writeFileAtomic(path.string(), std::string("new content"), error)) << error;
-  EXPECT_EQ(readAll(path), "new content");
+  EXPECT_EQ(readText(path), "new content");
   EXPECT_EQ(entries(dir), std::vector<std::string>{"report.json"}); // no temporary left
   // Into a missing folder: an error naming the path, and nothing written anywhere.
   EXPECT_FALSE(writeFileAtomic((dir / "no" / "x.json").string(), std::string("x"), error));
@@ -130,8 +123,8 @@ TEST(StagedFolder, ExistingFolderIsMergedAllOrNothing) {
     ASSERT_TRUE(publishStagedFolder(folder, error)) << error;
   }
   EXPECT_EQ(entries(dir), (std::vector<std::string>{"notes.txt", "report.json", "sheet.png"}));
-  EXPECT_EQ(readAll(dir / "report.json"), "new");
-  EXPECT_EQ(readAll(dir / "notes.txt"), "the user's");
+  EXPECT_EQ(readText(dir / "report.json"), "new");
+  EXPECT_EQ(readText(dir / "notes.txt"), "the user's");
 
   // A folder where a file must go: an error naming it, and not one file moves.
   fs::remove(dir / "sheet.png");
@@ -145,7 +138,7 @@ TEST(StagedFolder, ExistingFolderIsMergedAllOrNothing) {
     EXPECT_EQ(error, (dir / "sheet.png").string() + ": is a folder where a file is to be written; nothing was published");
   }
   EXPECT_EQ(entries(dir), (std::vector<std::string>{"notes.txt", "report.json", "sheet.png"}));
-  EXPECT_EQ(readAll(dir / "report.json"), "new");
+  EXPECT_EQ(readText(dir / "report.json"), "new");
   EXPECT_TRUE(fs::is_directory(dir / "sheet.png"));
   fs::remove_all(dir);
 }
@@ -179,8 +172,8 @@ TEST(StagedFolder, StagedFolderReplacesAnOlderFolder) {
     EXPECT_EQ(error, (dir / "frames").string() + ": is a file where a folder is to be written; nothing was published");
   }
   EXPECT_EQ(entries(dir), (std::vector<std::string>{"frames", "report.json"}));
-  EXPECT_EQ(readAll(dir / "frames"), "the user's");
-  EXPECT_EQ(readAll(dir / "report.json"), "old");
+  EXPECT_EQ(readText(dir / "frames"), "the user's");
+  EXPECT_EQ(readText(dir / "report.json"), "old");
   fs::remove_all(dir);
 }
 

@@ -15,13 +15,6 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // The text between <script type="application/json" id="report-data"> and the next </script>.
 std::string dataBlock(const std::string& html) {
   const std::string open = "<script type=\"application/json\" id=\"report-data\">";
@@ -54,7 +47,7 @@ TEST(ReportPage, EmbedsTheDataAndTheScriptsAndEscapes) {
   ReportPage page = onePicturePage();
   page.notes = {"a note with </script><!-- in it"};
   ASSERT_TRUE(writeReportPage((dir / "index.html").string(), page, error)) << error;
-  std::string html = readFile(dir / "index.html");
+  std::string html = readText(dir / "index.html");
   EXPECT_NE(html.find("<title>a &lt;b&gt;title&lt;/b&gt;</title>"), std::string::npos);
   // The note's </script> cannot end the data block early: the block parses back whole.
   std::string block = dataBlock(html);

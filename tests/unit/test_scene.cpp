@@ -30,13 +30,6 @@ std::vector<std::string> shippedScenes() {
   return names;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
 } // namespace
 
 TEST(SceneParse, MinimalSceneHasDefaults) {

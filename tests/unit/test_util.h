@@ -7,7 +7,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 // A w x h image of uniform random RGBA in [0, 1) (std::mt19937 from `seed`).
@@ -23,6 +25,14 @@ inline ImageF makeNoise(int w, int h, unsigned seed) {
 // unless TMPDIR says otherwise). The pid keeps concurrent test processes (ctest -j, one process
 // per discovered test) and other users' runs apart; whatever an earlier run of this pid left there
 // is removed first. The test removes it when done (std::filesystem::remove_all).
+/// The whole of a file as bytes ("" when it cannot be read).
+inline std::string readText(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
 inline std::filesystem::path testTempDir(const std::string& name) {
   std::filesystem::path dir = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
